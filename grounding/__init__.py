@@ -1,0 +1,1 @@
+"""Grounding: what the words refer to in the scene (catalog, embeddings, ranking, perception)."""
