@@ -1,0 +1,37 @@
+# Two commands on a fresh machine: `make chat` and `make test`. Both set everything up first.
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+INSTALLED := $(VENV)/.installed
+
+.PHONY: chat test setup render-deps models bench report clean
+
+chat: setup
+	$(BIN)/handover chat $(ARGS)
+
+test: setup
+	$(BIN)/python -m pytest $(PYTEST_ARGS)
+
+setup: $(INSTALLED) render-deps models
+
+$(INSTALLED): pyproject.toml
+	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e ".[test]" --config-settings editable_mode=compat
+	@touch $@
+
+# Mesa's Vulkan driver lets SAPIEN render on a CPU; it needs root and apt (Debian bookworm).
+render-deps:
+	@if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null && [ -x .ci/install-render.sh ]; then \
+		.ci/install-render.sh; \
+	elif ! ldconfig -p 2>/dev/null | grep -q libvulkan.so.1; then \
+		echo "notice: no Vulkan loader; the simulation will run physics-only (run .ci/install-render.sh as root to render)"; \
+	fi
+
+# Robot assets from the mani-skill wheel, the NLU model, ranker weights: built when missing or stale.
+models: $(INSTALLED)
+	@if [ -f sim/assets.py ]; then $(BIN)/python -m sim.assets; fi
+	$(BIN)/handover train --if-needed
+
+clean:
+	rm -rf .cache $(VENV)

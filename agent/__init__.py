@@ -1,0 +1,1 @@
+"""The agent: dialogue manager, session state and log, CLI and REPL."""

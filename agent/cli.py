@@ -1,0 +1,154 @@
+"""The `handover` command line."""
+from __future__ import annotations
+
+import argparse
+import sys
+from importlib.metadata import PackageNotFoundError, version
+from pathlib import Path
+
+from agent.cases import InputError
+
+
+def _version() -> str:
+    try:
+        return version("handover")
+    except PackageNotFoundError:
+        return "unknown"
+
+
+def _eval(args) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+
+    from agent import evaluate
+    from agent.cases import eval_cases
+    from agent.models import ranker
+    from agent.tables import eval_table
+
+    cases = eval_cases(Path(args.corpus))
+    model = ranker()
+    with Progress(transient=True, disable=args.quiet) as progress:
+        results = [evaluate.score(a, model.weights) for a in evaluate.analyse(cases, progress)]
+    if args.out:
+        evaluate.write_predictions(results, Path(args.out))
+    Console().print(eval_table(evaluate.summarise(results), title=f"handover eval {args.corpus}"))
+    return 0
+
+
+def _train(args) -> int:
+    from rich.console import Console
+
+    from agent.models import ranker as load_ranker, train_all
+
+    if args.if_needed:
+        load_ranker()  # builds only what is missing or stale, with a notice
+        return 0
+    nlu, ranker = train_all()
+    console = Console()
+    console.print(f"CRF: c1={nlu.c1} c2={nlu.c2} (cross-validated token F1 {nlu.cv_f1:.3f})")
+    console.print("ranker weights: " + ", ".join(f"{w:+.2f}" for w in ranker.weights))
+    console.print(f"policy: {ranker.policy}")
+    console.print("cross-validated MRR: " + ", ".join(f"{t} {v:.3f}" for t, v in ranker.cv_mrr.items()))
+    return 0
+
+
+def _sessions(args) -> int:
+    from rich.console import Console
+
+    from agent.session_log import list_sessions, sessions_dir
+    from agent.tables import sessions_table
+
+    directory = sessions_dir(args.dir)
+    found = list_sessions(directory)
+    if not found:
+        print(f"no sessions in {directory}")
+        return 0
+    Console().print(sessions_table(found))
+    return 0
+
+
+def _chat(args) -> int:
+    from agent.repl import run_chat
+    return run_chat(args)
+
+
+def _dialogues(args) -> int:
+    from agent.dialogues import run_suites
+    return run_suites([Path(p) for p in args.paths], verbose=args.verbose)
+
+
+def _simulate(args) -> int:
+    from agent.simulate import run_episodes
+    return run_episodes(Path(args.episodes), Path(args.out) if args.out else None)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="handover",
+        description="A robot assistant that works out which object you want and hands it over.")
+    parser.add_argument("--version", action="version", version=f"handover {_version()}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    chat = sub.add_parser("chat", help="talk to the robot (the main job)")
+    chat.add_argument("--categories", help="scene = every item of these categories, e.g. food,kitchen,indoor")
+    chat.add_argument("--items", help="scene = these catalog items, comma-separated")
+    chat.add_argument("--users", default="host,Furong", help="people at the table (default host,Furong)")
+    chat.add_argument("--speaker", help="who is typing (default: the first user)")
+    chat.add_argument("--no-sim", action="store_true", help="text only: no physics simulation")
+    chat.add_argument("--sessions", help="where session logs go (default ./sessions)")
+    chat.set_defaults(handler=_chat)
+
+    train = sub.add_parser("train", help="rebuild the CRF tagger, classifiers and ranker weights")
+    train.add_argument("--if-needed", action="store_true",
+                       help="build only what is missing or out of date (what `make` runs)")
+    train.set_defaults(handler=_train)
+
+    ev = sub.add_parser("eval", help="slot accuracy and MRR per request type on a JSONL corpus")
+    ev.add_argument("corpus")
+    ev.add_argument("--out", help="write one prediction per line here")
+    ev.add_argument("--quiet", action="store_true", help="no progress bar")
+    ev.set_defaults(handler=_eval)
+
+    dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")
+    dialogues.add_argument("paths", nargs="*", default=["corpora/dialogues"])
+    dialogues.add_argument("--verbose", "-v", action="store_true", help="print every turn")
+    dialogues.set_defaults(handler=_dialogues)
+
+    simulate = sub.add_parser("simulate", help="run simulated users over episodes (JSONL)")
+    simulate.add_argument("episodes")
+    simulate.add_argument("--out", help="write one result per episode here")
+    simulate.set_defaults(handler=_simulate)
+
+    sessions = sub.add_parser("sessions", help="list past chat sessions with their MRR")
+    sessions.add_argument("--dir", help="the sessions directory (default ./sessions)")
+    sessions.set_defaults(handler=_sessions)
+
+    try:
+        from agent import sim_command
+    except ImportError:
+        sim_command = None
+    if sim_command is not None:
+        sim_command.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "handler", None):
+        parser.print_help()
+        return 0
+    try:
+        return args.handler(args) or 0
+    except InputError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,142 @@
+"""`handover eval`: slot accuracy (li2021 Eq. 5) and MRR (Eq. 6-7) per request type, side by
+side with the whole-sentence MiniLM baseline."""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from rich.progress import Progress
+
+from agent.cases import EvalCase
+from grounding.embeddings import prefetch
+from grounding.ranking import BASELINE, Query, evidence, ruled_out
+from nlu import Understanding, understand
+from nlu.parse import parse
+
+MAX_KEYWORDS = 3
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """Everything about a case that does not depend on the ranker's weights."""
+    case: EvalCase
+    understanding: Understanding
+    candidates: tuple[str, ...]      # the scene less what the sentence rules out
+    features: np.ndarray             # evidence rows for the candidates
+    baseline_features: np.ndarray    # evidence of the bare sentence (for the baseline)
+
+    @property
+    def expected_mask(self) -> np.ndarray:
+        return np.array([name in self.case.expected for name in self.candidates])
+
+
+@dataclass(frozen=True)
+class CaseResult:
+    analysis: Analysis
+    ranking: tuple[str, ...]
+    rr: float
+    baseline_rr: float
+    item_ok: bool
+    place_ok: bool
+
+    @property
+    def type(self) -> str:
+        return self.analysis.case.type or "untyped"
+
+    def record(self) -> dict:
+        u, case = self.analysis.understanding, self.analysis.case
+        return {"id": case.id, "type": case.type or (u.request_type.value if u.request_type else None),
+                "item_words": list(u.item.words[:MAX_KEYWORDS]),
+                "target": u.target or case.speaker, "ranking": list(self.ranking),
+                "rr": round(self.rr, 4), "baseline_rr": round(self.baseline_rr, 4),
+                "predicted_type": u.request_type.value if u.request_type else None,
+                "kind": u.kind.value}
+
+
+@lru_cache(maxsize=4096)
+def _lemma(word: str) -> str:
+    doc = parse(word.lower())
+    return " ".join(t.lemma_.lower() for t in doc)
+
+
+def analyse(cases: list[EvalCase], progress: Progress | None = None) -> list[Analysis]:
+    task = progress.add_task("understanding", total=len(cases)) if progress else None
+    understood = []
+    for case in cases:
+        understood.append(understand(case.text, case.users, case.speaker))
+        if progress:
+            progress.advance(task)
+    queries = [Query(u.text, u.item.words, u.item.phrase) for u in understood]
+    prefetch([t for q in queries for t in (q.sentence, q.phrase or q.sentence, *q.words)])
+    task = progress.add_task("ranking", total=len(cases)) if progress else None
+    analyses = []
+    for case, u, query in zip(cases, understood, queries):
+        excluded = ruled_out(u.negated, case.scene)
+        candidates = tuple(n for n in case.scene if n not in excluded) or case.scene
+        analyses.append(Analysis(case, u, candidates, evidence(query, candidates),
+                                 evidence(Query(case.text), case.scene)))
+        if progress:
+            progress.advance(task)
+    return analyses
+
+
+def reciprocal_rank(order: list[str], expected: tuple[str, ...]) -> float:
+    return next((1.0 / (i + 1) for i, name in enumerate(order) if name in expected), 0.0)
+
+
+def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
+    case, u = analysis.case, analysis.understanding
+    scores = analysis.features @ weights
+    order = [analysis.candidates[i] for i in np.argsort(-scores, kind="stable")]
+    order += [n for n in case.scene if n not in order]  # ruled-out objects go last
+    baseline = analysis.baseline_features @ BASELINE
+    baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
+    gold = {_lemma(w) for w in case.item_words} | {w.lower() for w in case.item_words}
+    extracted = set(u.item.words[:MAX_KEYWORDS])
+    item_ok = bool(gold & extracted) if case.item_words else True
+    place_ok = (u.target or case.speaker) == (case.target or case.speaker)
+    return CaseResult(analysis, tuple(order), reciprocal_rank(order, case.expected),
+                      reciprocal_rank(baseline_order, case.expected), item_ok, place_ok)
+
+
+@dataclass(frozen=True)
+class TypeSummary:
+    type: str
+    n: int
+    item_accuracy: float
+    place_accuracy: float
+    slot_accuracy: float
+    mrr: float
+    baseline_mrr: float
+    top1: float
+
+
+def summarise(results: list[CaseResult]) -> list[TypeSummary]:
+    groups: dict[str, list[CaseResult]] = {}
+    for result in results:
+        groups.setdefault(result.type, []).append(result)
+    order = ["clear", "vague", "feeling", "unseen"]
+    names = sorted(groups, key=lambda t: (order.index(t) if t in order else len(order), t))
+    rows = [_row(name, groups[name]) for name in names]
+    if len(groups) > 1:
+        rows.append(_row("all", results))
+    return rows
+
+
+def _row(name: str, results: list[CaseResult]) -> TypeSummary:
+    n = len(results)
+    return TypeSummary(
+        type=name, n=n,
+        item_accuracy=sum(r.item_ok for r in results) / n,
+        place_accuracy=sum(r.place_ok for r in results) / n,
+        slot_accuracy=sum(r.item_ok and r.place_ok for r in results) / n,
+        mrr=sum(r.rr for r in results) / n,
+        baseline_mrr=sum(r.baseline_rr for r in results) / n,
+        top1=sum(r.rr == 1.0 for r in results) / n)
+
+
+def write_predictions(results: list[CaseResult], path) -> None:
+    from grounding.store import write_atomic
+    write_atomic(path, "".join(json.dumps(r.record()) + "\n" for r in results).encode())

@@ -1,0 +1,26 @@
+"""The dialogue state of one open request, replaced (never mutated) as turns go by."""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from grounding.ranking import Query
+
+
+@dataclass(frozen=True)
+class RequestState:
+    queries: tuple[Query, ...]               # every utterance that described the item (Eq. 4)
+    target: str
+    rejected: frozenset[str] = frozenset()   # turned down, or ruled out ("not the fork")
+    offered: tuple[str, ...] = ()            # what the open question offers (1 = proposal, 2 = choice)
+    offers: int = 0                          # proposals and choice questions made so far
+    asked_choice: bool = False
+
+    def with_query(self, query: Query) -> "RequestState":
+        return replace(self, queries=self.queries + (query,))
+
+    def rejecting(self, items: tuple[str, ...]) -> "RequestState":
+        return replace(self, rejected=self.rejected | frozenset(items), offered=())
+
+    def offering(self, items: tuple[str, ...], choice: bool = False) -> "RequestState":
+        return replace(self, offered=items, offers=self.offers + 1,
+                       asked_choice=self.asked_choice or choice)

@@ -1,0 +1,74 @@
+"""Embeddings of every catalog object's names and knowledge, computed once per catalog and cached."""
+from __future__ import annotations
+
+import hashlib
+import pickle
+import sys
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from grounding.catalog import CATALOG_PATH, Catalog, load_catalog
+from grounding.embeddings import encode_batch, word_vector
+from grounding.store import cache_dir, write_atomic
+
+INDEX_VERSION = "1"
+
+
+@dataclass(frozen=True)
+class ObjectIndex:
+    names: tuple[str, ...]
+    name_vectors: np.ndarray          # MiniLM of "a <name>", one row per object
+    description_vectors: np.ndarray   # MiniLM of the catalog description
+    label_vectors: np.ndarray         # MiniLM of the name and each alias
+    label_owner: np.ndarray           # which object each label row belongs to
+    knowledge_vectors: np.ndarray     # MiniLM of each use, need and hypernym
+    knowledge_owner: np.ndarray
+    glove_labels: tuple[tuple[np.ndarray, ...], ...]  # GloVe of the name and each alias
+    label_words: tuple[frozenset[str], ...]           # every word of the name and aliases
+
+    def position(self, name: str) -> int:
+        return self.names.index(name)
+
+
+def _build(catalog: Catalog) -> ObjectIndex:
+    labels, label_owner, knowledge, knowledge_owner = [], [], [], []
+    for i, item in enumerate(catalog.items):
+        for label in (item.name, *item.aliases):
+            labels.append(label)
+            label_owner.append(i)
+        for phrase in (*item.uses, *item.needs, *item.hypernyms):
+            knowledge.append(phrase)
+            knowledge_owner.append(i)
+    glove = tuple(tuple(v for v in (word_vector(label.lower().split()) for label in (it.name, *it.aliases))
+                        if v is not None) for it in catalog.items)
+    return ObjectIndex(
+        names=catalog.names,
+        name_vectors=encode_batch([f"a {item.name}" for item in catalog.items]),
+        description_vectors=encode_batch([item.description for item in catalog.items]),
+        label_vectors=encode_batch(labels),
+        label_owner=np.array(label_owner),
+        knowledge_vectors=encode_batch(knowledge),
+        knowledge_owner=np.array(knowledge_owner),
+        glove_labels=glove,
+        label_words=tuple(frozenset(w for label in (it.name, *it.aliases) for w in label.lower().split())
+                          for it in catalog.items),
+    )
+
+
+@lru_cache(maxsize=2)
+def object_index(catalog_path=CATALOG_PATH) -> ObjectIndex:
+    """The index for a catalog file, rebuilt when the file's content changes."""
+    content = catalog_path.read_bytes()
+    key = hashlib.sha256(content + INDEX_VERSION.encode()).hexdigest()[:16]
+    path = cache_dir() / f"object-index-{key}.pkl"
+    try:
+        return pickle.loads(path.read_bytes())
+    except FileNotFoundError:
+        pass
+    except Exception:
+        print("notice: the object-embedding cache is unreadable; rebuilding it", file=sys.stderr)
+    index = _build(load_catalog(catalog_path))
+    write_atomic(path, pickle.dumps(index))
+    return index

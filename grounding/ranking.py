@@ -1,0 +1,126 @@
+"""Ranking scene objects against what was said (li2021 Eq. 3-4, with learned signal weights).
+
+Each utterance gives evidence: similarities between its item words, their phrase and the whole
+sentence on one side, and every object's names, description and common-knowledge phrases on the
+other. A linear model, fitted on labelled requests, weighs the signals. Over a dialogue the
+scores of all utterances about one request add up (Eq. 4, argmax); rejected objects drop out.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from grounding.embeddings import encode, word_vector
+from grounding.object_index import ObjectIndex, object_index
+
+FEATURES = (
+    "sentence_name",         # the whole sentence vs "a <name>": the MiniLM baseline alone
+    "sentence_description",  # the whole sentence vs the object's description
+    "sentence_knowledge",    # the whole sentence vs its best use / need / hypernym
+    "phrase_label",          # the item phrase ("feed my monkey") vs the best of name and aliases
+    "phrase_description",
+    "phrase_knowledge",
+    "word_label",            # the best single item word vs the best name or alias
+    "word_knowledge",
+    "glove_label",           # the same with GloVe word vectors
+    "lexical",               # an item word is a word of the name or an alias ("mug")
+)
+BASELINE = np.array([1.0 if f == "sentence_name" else 0.0 for f in FEATURES])
+
+
+@dataclass(frozen=True)
+class Query:
+    """What grounding needs of one utterance."""
+    sentence: str
+    words: tuple[str, ...] = ()
+    phrase: str = ""
+
+
+@dataclass(frozen=True)
+class Ranking:
+    items: tuple[str, ...]          # best first
+    scores: tuple[float, ...]       # the summed linear scores, aligned with items
+    probabilities: tuple[float, ...]
+
+    @property
+    def best(self) -> str | None:
+        return self.items[0] if self.items else None
+
+    @property
+    def margin(self) -> float:
+        """How much more likely the best object is than the runner-up."""
+        return self.probabilities[0] - self.probabilities[1] if len(self.items) > 1 else 1.0
+
+    def rank_of(self, name: str) -> int | None:
+        return self.items.index(name) + 1 if name in self.items else None
+
+    def without(self, excluded: set[str]) -> "Ranking":
+        keep = [i for i, name in enumerate(self.items) if name not in excluded]
+        return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]))
+
+
+def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:
+    """For each text (row of similarities) and scene object, the best of that object's entries."""
+    out = np.full((similarities.shape[0], len(rows)), -1.0, dtype=np.float32)
+    for j, obj in enumerate(rows):
+        mask = owner == obj
+        if mask.any():
+            out[:, j] = similarities[:, mask].max(axis=1)
+    return out
+
+
+def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = None) -> np.ndarray:
+    """The feature matrix: one row per scene object, one column per FEATURES entry."""
+    index = index or object_index()
+    rows = np.array([index.position(name) for name in scene])
+    words = [w for w in dict.fromkeys(query.words) if w]
+    texts = [query.sentence, query.phrase or query.sentence, *words]
+    vectors = encode(texts)
+    names = vectors @ index.name_vectors[rows].T
+    descriptions = vectors @ index.description_vectors[rows].T
+    labels = _best_by_owner(vectors @ index.label_vectors.T, index.label_owner, rows)
+    knowledge = _best_by_owner(vectors @ index.knowledge_vectors.T, index.knowledge_owner, rows)
+    word_rows = slice(2, None) if words else slice(1, 2)
+    glove = np.zeros(len(rows), dtype=np.float32)
+    lexical = np.zeros(len(rows), dtype=np.float32)
+    word_vectors = [v for v in (word_vector([w]) for w in words) if v is not None]
+    for j, obj in enumerate(rows):
+        candidates = [float(w @ g) for w in word_vectors for g in index.glove_labels[obj]]
+        glove[j] = max(candidates, default=0.0)
+        lexical[j] = float(any(w in index.label_words[obj] for w in words))
+    return np.column_stack([
+        names[0], descriptions[0], knowledge[0],
+        labels[1], descriptions[1], knowledge[1],
+        labels[word_rows].max(axis=0), knowledge[word_rows].max(axis=0),
+        glove, lexical,
+    ])
+
+
+def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
+    if not names:
+        return Ranking((), (), ())
+    order = np.argsort(-scores, kind="stable")
+    sorted_scores = scores[order]
+    exp = np.exp(sorted_scores - sorted_scores.max())
+    return Ranking(tuple(names[i] for i in order), tuple(float(s) for s in sorted_scores),
+                   tuple(float(p) for p in exp / exp.sum()))
+
+
+def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
+         excluded: frozenset[str] = frozenset()) -> Ranking:
+    """Eq. 4 with argmax: each object's score summed over every utterance of this request."""
+    candidates = tuple(name for name in scene if name not in excluded)
+    if not candidates:
+        return Ranking((), (), ())
+    total = np.zeros(len(candidates))
+    for query in queries:
+        total += evidence(query, candidates) @ weights
+    return _ranking(list(candidates), total)
+
+
+def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
+    """Scene objects a negated word names ("not the fork" rules out the fork)."""
+    index = object_index()
+    words = set(negated)
+    return frozenset(name for name in scene if index.label_words[index.position(name)] & words)

@@ -1,0 +1,115 @@
+"""understand(text, users, speaker): parse -> CRF tags -> kind, type, item words, target."""
+from __future__ import annotations
+
+import re
+import unicodedata
+
+from spacy.tokens import Doc, Token
+
+from grounding.targets import resolve_person
+from nlu import model as nlu_model
+from nlu.features import sentence_features
+from nlu.lexicon import LIGHT_VERBS
+from nlu.parse import MAX_CHARS, parse
+from nlu.rules import ITEM, TARGET, negated_tokens
+from nlu.understanding import ItemWords, Kind, RequestType, Understanding
+from nlu.vocabulary import english_share
+
+MAX_ITEM_WORDS = 3
+MIN_ENGLISH_SHARE = 0.5
+CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
+INTENT_KINDS = {"request": Kind.REQUEST, "yes": Kind.YES, "no": Kind.NO,
+                "never_mind": Kind.NEVER_MIND, "other_one": Kind.OTHER_ONE}
+
+
+def clean(text: str) -> str:
+    """Printable text only, whitespace collapsed, cut to a sentence-sized length."""
+    text = unicodedata.normalize("NFKC", text)
+    text = CONTROL.sub(" ", text)
+    return " ".join(text.split())[:MAX_CHARS]
+
+
+def _unknown(text: str, reason: str) -> Understanding:
+    return Understanding(text=text, kind=Kind.UNKNOWN, confidence=0.0, reason=reason)
+
+
+def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> ItemWords:
+    indices = [i for i, tag in enumerate(tags) if tag == ITEM]
+    if not indices:
+        return ItemWords()
+    kept = sorted(sorted(indices, key=lambda i: -item_probability[i])[:MAX_ITEM_WORDS])
+    tokens = [doc[i] for i in kept]
+    nominal = [t for t in tokens if t.pos_ in {"NOUN", "PROPN", "ADJ"}]
+    head = max(nominal, key=lambda t: (t.dep_ in {"dobj", "pobj", "acomp", "attr"}, t.pos_ != "ADJ"),
+               default=None)
+    verb = next((t for t in tokens if t.pos_ == "VERB"), None) or _governing_verb(head)
+    start = min([t.i for t in tokens] + ([verb.i] if verb is not None else []))
+    end = max(t.i for t in tokens) + 1
+    span = [t for t in doc[start:end] if t.pos_ not in {"DET", "PUNCT"}]
+    return ItemWords(
+        words=tuple(t.lemma_.lower() for t in tokens),
+        phrase=" ".join(t.text for t in span).lower(),
+        head=head.lemma_.lower() if head is not None else None,
+        verb=verb.lemma_.lower() if verb is not None else None,
+    )
+
+
+def _governing_verb(token: Token | None) -> Token | None:
+    while token is not None and token.head.i != token.i:
+        token = token.head
+        if token.pos_ == "VERB" and token.lemma_.lower() not in LIGHT_VERBS:
+            return token
+    return None
+
+
+def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
+    """The delivery person: a named or third person wins over "I" ("I want Furong to have it")."""
+    people = [resolve_person(doc[i].text, users, speaker) for i, tag in enumerate(tags) if tag == TARGET]
+    people = [p for p in people if p is not None]
+    others = [p for p in people if p != speaker]
+    return others[-1] if others else (people[0] if people else None)
+
+
+def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"),
+               speaker: str = "host") -> Understanding:
+    users = tuple(users)
+    text = clean(text if isinstance(text, str) else str(text))
+    if not text:
+        return _unknown(text, "I didn't catch anything")
+    if not any(ch.isalpha() for ch in text):
+        return _unknown(text, "there are no words in that")
+    doc = parse(text)
+    if english_share([t.text for t in doc if not t.is_punct]) < MIN_ENGLISH_SHARE:
+        return _unknown(text, "I only understand English")
+
+    model = nlu_model.load()
+    user_set = frozenset(u.lower() for u in users)
+    rows = sentence_features(doc, user_set, model.object_words)
+    tags = list(model.crf.predict_single(rows))
+    item_probability = [m.get(ITEM, 0.0) for m in model.crf.predict_marginals_single(rows)]
+    negated = negated_tokens(doc)
+    tags = ["none" if i in negated else tag for i, tag in enumerate(tags)]
+
+    probabilities = model.intent.predict_proba([nlu_model.bag_of_words(doc)])[0]
+    best = probabilities.argmax()
+    intent, confidence = model.intent.classes_[best], float(probabilities[best])
+    item = _item_words(doc, tags, item_probability)
+    target = _target(doc, tags, users, speaker)
+    negated_words = tuple(doc[i].lemma_.lower() for i in sorted(negated))
+
+    command = None
+    if intent.startswith("command:"):
+        kind, command = Kind.COMMAND, intent.split(":", 1)[1]
+    else:
+        kind = INTENT_KINDS[intent]
+    if kind is Kind.NO and (item or target or negated_words):
+        kind = Kind.NO_INFO
+    if kind is Kind.REQUEST and not item and target is None:
+        return _unknown(text, "I couldn't tell what you would like")
+
+    request_type = None
+    if item and kind in {Kind.REQUEST, Kind.NO_INFO}:
+        request_type = RequestType(model.request_type.predict(
+            [nlu_model.type_features(doc, tags, model.object_words)])[0])
+    return Understanding(text=text, kind=kind, request_type=request_type, item=item, target=target,
+                         negated=negated_words, command=command, confidence=confidence)

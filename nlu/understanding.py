@@ -1,0 +1,50 @@
+"""What the NLU makes of one utterance: small immutable results."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+
+class Kind(str, Enum):
+    REQUEST = "request"
+    YES = "yes"
+    NO = "no"                    # a plain no
+    NO_INFO = "no_info"          # no, with new information ("No, something sour", "not for me")
+    OTHER_ONE = "other_one"      # "the other one": the runner-up
+    NEVER_MIND = "never_mind"
+    COMMAND = "command"
+    UNKNOWN = "unknown"
+
+
+class RequestType(str, Enum):
+    CLEAR = "clear"
+    VAGUE = "vague"
+    FEELING = "feeling"
+
+
+@dataclass(frozen=True)
+class ItemWords:
+    """The words that carry the wanted item, with the context grounding needs."""
+    words: tuple[str, ...] = ()    # lower-case lemmas, in sentence order ("feed", "monkey")
+    phrase: str = ""               # the phrase they sit in ("feed my monkey")
+    head: str | None = None        # the phrase's head noun or adjective ("monkey")
+    verb: str | None = None        # the verb governing it ("feed")
+
+    def __bool__(self) -> bool:
+        return bool(self.words)
+
+
+@dataclass(frozen=True)
+class Understanding:
+    text: str
+    kind: Kind
+    request_type: RequestType | None = None
+    item: ItemWords = field(default_factory=ItemWords)
+    target: str | None = None      # the resolved user; None when the utterance names nobody
+    negated: tuple[str, ...] = ()  # words the speaker ruled out ("not the fork")
+    command: str | None = None     # for Kind.COMMAND: grasp, go_home, open_gripper, ...
+    confidence: float = 1.0
+    reason: str = ""               # for Kind.UNKNOWN: why, in plain words
+
+    def target_or(self, speaker: str) -> str:
+        return self.target or speaker

@@ -1,0 +1,1 @@
+"""SAPIEN simulation of the table, the Panda and the handover."""

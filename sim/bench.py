@@ -1,0 +1,134 @@
+"""Measurements: handover success per item and user, wall time, render time, perception.
+
+    python -m sim.bench            # quick: a few items, JSON summary
+    python -m sim.bench --all      # every catalog item to every user over --trials seeds
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+import zlib
+from collections import defaultdict
+
+import numpy as np
+
+from grounding.catalog import load_catalog
+from grounding.perception import compare
+from sim.handover import HandoverSimulator
+from sim.perceive import perceive
+from sim.quiet import silenced
+
+SCENE_SIZE = 6
+
+
+def scene_for(item: str, seed: int, n: int = SCENE_SIZE) -> list[str]:
+    names = [x for x in load_catalog().names if x != item]
+    rng = np.random.default_rng([seed, zlib.crc32(item.encode())])
+    return [item] + [str(x) for x in rng.choice(names, n - 1, replace=False)]
+
+
+def perception_numbers(sim: HandoverSimulator, scenes: int = 5, n_items: int = 12) -> dict:
+    if sim.table.camera is None:
+        return {"available": False, "reason": "no rendering device (ground-truth perception)"}
+    names = list(load_catalog().names)
+    rows, times = [], []
+    for seed in range(scenes):
+        rng = np.random.default_rng(1000 + seed)
+        sim.reset(seed=seed, items=[str(x) for x in rng.choice(names, n_items, replace=False)])
+        t0 = time.perf_counter()
+        dets = perceive(sim.table)
+        times.append(time.perf_counter() - t0)
+        truths = sim.table.ground_truth()
+        rep = compare(dets, truths)
+        cat = {t.name: t.colour for t in truths}
+        rep["colour_match"] = sum(1 for d in dets if d.colour == cat.get(d.name))
+        rows.append(rep)
+    return {
+        "available": True, "scenes": scenes, "items_per_scene": n_items,
+        "found": f"{sum(r['found'] for r in rows)}/{sum(r['objects'] for r in rows)}",
+        "centroid_err_mean_m": round(statistics.mean(r["centroid_err_mean_m"] for r in rows), 5),
+        "centroid_err_max_m": round(max(r["centroid_err_max_m"] for r in rows), 5),
+        "size_err_mean_m": round(statistics.mean(r["size_err_mean_m"] for r in rows), 5),
+        "size_err_max_m": round(max(r["size_err_max_m"] for r in rows), 5),
+        "colour_name_matches_catalog": f"{sum(r['colour_match'] for r in rows)}/{sum(r['found'] for r in rows)}",
+        "perceive_s_median": round(statistics.median(times), 4),
+    }
+
+
+def run(items: list[str], trials: int, render: bool | None, verbose: bool) -> dict:
+    t_build = time.perf_counter()
+    with silenced():
+        sim = HandoverSimulator(scene_for(items[0], 0), seed=0, render=render, quiet=True)
+    build_s = time.perf_counter() - t_build
+    per = defaultdict(lambda: defaultdict(lambda: [0, 0]))
+    walls, sims, failures = [], [], []
+    for item in items:
+        for user in sim.users:
+            for seed in range(trials):
+                with silenced():
+                    sim.reset(seed=seed, items=scene_for(item, seed))
+                    res = sim.handover(item, user)
+                per[item][user][1] += 1
+                per[item][user][0] += int(res.success)
+                walls.append(res.wall_s)
+                sims.append(res.sim_s)
+                if not res.success:
+                    failures.append({"item": item, "to": user, "seed": seed, "grasp": res.grasp,
+                                     "reason": res.reason, "distance_m": round(res.distance_m, 3)})
+                if verbose:
+                    print(f"{item:15s} -> {user:7s} seed {seed}: {'ok ' if res.success else 'FAIL'} "
+                          f"{res.grasp:4s} d={res.distance_m:.3f} wall={res.wall_s:.2f}s {res.reason}",
+                          file=sys.stderr, flush=True)
+    render_s = None
+    if sim.table.camera is not None:
+        rt = sim.table.camera.render_times[1:]
+        render_s = round(statistics.median(rt), 4) if rt else None
+    with silenced():
+        perc = perception_numbers(sim)
+    total = sum(v[1] for u in per.values() for v in u.values())
+    ok = sum(v[0] for u in per.values() for v in u.values())
+    return {
+        "perception_source": sim.perception,
+        "handovers": total, "successes": ok, "success_rate": round(ok / max(total, 1), 4),
+        "wall_s_median": round(statistics.median(walls), 3),
+        "wall_s_p90": round(float(np.percentile(walls, 90)), 3),
+        "sim_s_median": round(statistics.median(sims), 2),
+        "build_s_first_scene": round(build_s, 2),
+        "render_s_per_frame_median": render_s,
+        "perception": perc,
+        "per_item": {item: {u: f"{v[0]}/{v[1]}" for u, v in users.items()} for item, users in per.items()},
+        "failures": failures,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m sim.bench")
+    ap.add_argument("--all", action="store_true", help="every catalog item")
+    ap.add_argument("--items", default="", help="comma-separated items (default: 4 items)")
+    ap.add_argument("--trials", type=int, default=3)
+    ap.add_argument("--no-render", action="store_true")
+    ap.add_argument("--table", action="store_true", help="print a per-item table to stderr")
+    ap.add_argument("-v", "--verbose", action="store_true")
+    args = ap.parse_args(argv)
+    catalog = load_catalog()
+    items = list(catalog.names) if args.all else (
+        [x.strip() for x in args.items.split(",") if x.strip()] or ["banana", "cup", "book", "apple"])
+    unknown = catalog.unknown(items)
+    if unknown:
+        print(f"error: unknown item(s): {', '.join(unknown)}", file=sys.stderr)
+        return 2
+    report = run(items, args.trials, False if args.no_render else None, args.verbose)
+    if args.table:
+        users = list(next(iter(report["per_item"].values())).keys())
+        print(f"{'item':15s} " + " ".join(f"{u:>8s}" for u in users), file=sys.stderr)
+        for item, row in report["per_item"].items():
+            print(f"{item:15s} " + " ".join(f"{row[u]:>8s}" for u in users), file=sys.stderr)
+    print(json.dumps(report))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
