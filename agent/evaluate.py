@@ -11,6 +11,7 @@ from rich.progress import Progress
 
 from agent.cases import EvalCase
 from grounding.embeddings import prefetch
+from grounding.object_index import object_index
 from grounding.ranking import BASELINE, Query, evidence, ruled_out
 from nlu import Understanding, understand
 from nlu.parse import parse
@@ -25,6 +26,7 @@ class Analysis:
     understanding: Understanding
     candidates: tuple[str, ...]      # the scene less what the sentence rules out
     features: np.ndarray             # evidence rows for the candidates
+    catalog_features: np.ndarray     # evidence rows for every catalog object (the yardstick)
     baseline_features: np.ndarray    # evidence of the bare sentence (for the baseline)
 
     @property
@@ -71,12 +73,15 @@ def analyse(cases: list[EvalCase], progress: Progress | None = None) -> list[Ana
     queries = [Query(u.text, u.item.words, u.item.phrase) for u in understood]
     prefetch([t for q in queries for t in (q.sentence, q.phrase or q.sentence, *q.words)])
     task = progress.add_task("ranking", total=len(cases)) if progress else None
+    index = object_index()
     analyses = []
     for case, u, query in zip(cases, understood, queries):
         excluded = ruled_out(u.negated, case.scene)
         candidates = tuple(n for n in case.scene if n not in excluded) or case.scene
-        analyses.append(Analysis(case, u, candidates, evidence(query, candidates),
-                                 evidence(Query(case.text), case.scene)))
+        catalog = evidence(query, index.names, index)
+        analyses.append(Analysis(case, u, candidates,
+                                 catalog[[index.position(n) for n in candidates]], catalog,
+                                 evidence(Query(case.text), case.scene, index)))
         if progress:
             progress.advance(task)
     return analyses

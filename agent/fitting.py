@@ -16,8 +16,10 @@ from agent.evaluate import Analysis, score
 from agent.policy import Policy
 
 MAX_PAIRS_PER_CASE = 40
-QUESTION_COST = 0.5  # a choice question is worth it if it lifts first-offer success by more
-FLOOR_QUANTILE = 0.02  # at most 2% of answerable requests would be told "nothing fits"
+# A choice question is worth asking when it saves a wrong first proposal at least one time in
+# five: both cost the person a turn, and a wrong guess also costs a "no".
+QUESTION_COST = 0.2
+FLOOR_QUANTILE = 0.03  # at most 3% of answerable requests would be told "nothing fits"
 
 
 def _pairs(analyses: list[Analysis], rng: np.random.Generator) -> np.ndarray:
@@ -90,15 +92,19 @@ def calibrate(analyses: list[Analysis], weights: np.ndarray) -> tuple[Policy, li
     return Policy(choice_margin=best.margin, nothing_fits_below=nothing_fits_floor(analyses, weights)), table
 
 
+def salience(analysis: Analysis, weights: np.ndarray, mask: np.ndarray) -> float:
+    """How far the best of the masked candidates stands out from the median catalog object."""
+    return float((analysis.features @ weights)[mask].max() - np.median(analysis.catalog_features @ weights))
+
+
 def nothing_fits_floor(analyses: list[Analysis], weights: np.ndarray) -> float:
-    """The score below which the best object is unlikely to be one the person would accept."""
-    best_acceptable = [float((a.features @ weights)[a.expected_mask].max())
-                       for a in analyses if a.expected_mask.any()]
-    return float(np.quantile(best_acceptable, FLOOR_QUANTILE))
+    """The salience below which no object in the scene is likely to be what the person wants."""
+    salient = [salience(a, weights, a.expected_mask) for a in analyses if a.expected_mask.any()]
+    return float(np.quantile(salient, FLOOR_QUANTILE))
 
 
 def floor_detection(analyses: list[Analysis], weights: np.ndarray, floor: float) -> float:
     """Share of requests, with every acceptable object removed, that the floor catches."""
-    caught = [float((a.features @ weights)[~a.expected_mask].max()) < floor
+    caught = [salience(a, weights, ~a.expected_mask) < floor
               for a in analyses if (~a.expected_mask).any()]
     return sum(caught) / max(len(caught), 1)

@@ -121,7 +121,7 @@ class DialogueManager:
         ranking = self._ranking(request)
         if request.offers >= self.policy.max_offers or not ranking.items:
             return Decision(Action.GIVE_UP), request, ranking, 0.0
-        if request.offers == 0 and ranking.scores[0] / len(request.queries) < self.policy.nothing_fits_below:
+        if request.offers == 0 and ranking.salience / len(request.queries) < self.policy.nothing_fits_below:
             return Decision(Action.NOTHING_FITS), request, ranking, 0.0
         if not request.asked_choice and len(ranking.items) > 1 and ranking.margin < self.policy.choice_margin:
             return self._offer(request, ranking.items[:2], ranking)
@@ -157,3 +157,13 @@ class DialogueManager:
             retry = self.robot.hand_over(decision.item, decision.target)
             outcome = replace(retry, detail=f"{outcome.detail}; retried: {retry.detail}")
         return outcome
+
+
+def new_manager(scene: tuple[str, ...], users: tuple[str, ...], speaker: str,
+                robot: Robot | None = None, log: SessionLog | None = None) -> DialogueManager:
+    """A manager over a fresh session, with the trained weights and calibrated policy."""
+    from agent.models import ranker
+
+    model = ranker()
+    return DialogueManager(Session(tuple(scene), tuple(users), speaker, log=log), model.weights,
+                           model.policy, robot)

@@ -13,7 +13,8 @@ class Policy:
     # Ask "The A or the B?" when the best object is less than this much more likely than the
     # runner-up (softmax probabilities over the scene).
     choice_margin: float = 0.05
-    # Say nothing fits when the best object's score per utterance is below this.
+    # Say nothing fits when the best scene object stands out from the median catalog object by
+    # less than this (score per utterance).
     nothing_fits_below: float = float("-inf")
     max_offers: int = MAX_OFFERS
 

@@ -42,6 +42,12 @@ class Ranking:
     items: tuple[str, ...]          # best first
     scores: tuple[float, ...]       # the summed linear scores, aligned with items
     probabilities: tuple[float, ...]
+    reference: float = 0.0          # the median score over the whole catalog, for the same words
+
+    @property
+    def salience(self) -> float:
+        """How far the best object stands out from a typical catalog object."""
+        return self.scores[0] - self.reference if self.items else float("-inf")
 
     @property
     def best(self) -> str | None:
@@ -57,7 +63,8 @@ class Ranking:
 
     def without(self, excluded: set[str]) -> "Ranking":
         keep = [i for i, name in enumerate(self.items) if name not in excluded]
-        return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]))
+        return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]),
+                        self.reference)
 
 
 def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -97,26 +104,30 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
     ])
 
 
-def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
+def _ranking(names: list[str], scores: np.ndarray, reference: float = 0.0) -> Ranking:
     if not names:
-        return Ranking((), (), ())
+        return Ranking((), (), (), reference)
     order = np.argsort(-scores, kind="stable")
     sorted_scores = scores[order]
     exp = np.exp(sorted_scores - sorted_scores.max())
     return Ranking(tuple(names[i] for i in order), tuple(float(s) for s in sorted_scores),
-                   tuple(float(p) for p in exp / exp.sum()))
+                   tuple(float(p) for p in exp / exp.sum()), reference)
 
 
 def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
          excluded: frozenset[str] = frozenset()) -> Ranking:
-    """Eq. 4 with argmax: each object's score summed over every utterance of this request."""
+    """Eq. 4 with argmax: each object's score summed over every utterance of this request.
+
+    Scores are computed over the whole catalog, so the ranking also carries the catalog's
+    median score: a scene-independent yardstick for "nothing here fits"."""
+    index = object_index()
     candidates = tuple(name for name in scene if name not in excluded)
-    if not candidates:
-        return Ranking((), (), ())
-    total = np.zeros(len(candidates))
+    total = np.zeros(len(index.names))
     for query in queries:
-        total += evidence(query, candidates) @ weights
-    return _ranking(list(candidates), total)
+        total += evidence(query, index.names, index) @ weights
+    reference = float(np.median(total))
+    rows = [index.position(name) for name in candidates]
+    return _ranking(list(candidates), total[rows], reference)
 
 
 def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:

@@ -17,6 +17,8 @@ from nlu.vocabulary import english_share
 
 MAX_ITEM_WORDS = 3
 MIN_ENGLISH_SHARE = 0.5
+MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
+MIN_KNOWN_WORDS = 0.5  # share of words the utterance classifier has seen in training
 CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 INTENT_KINDS = {"request": Kind.REQUEST, "yes": Kind.YES, "no": Kind.NO,
                 "never_mind": Kind.NEVER_MIND, "other_one": Kind.OTHER_ONE}
@@ -34,7 +36,7 @@ def _unknown(text: str, reason: str) -> Understanding:
 
 
 def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> ItemWords:
-    indices = [i for i, tag in enumerate(tags) if tag == ITEM]
+    indices = [i for i, tag in enumerate(tags) if tag == ITEM and doc[i].is_alpha]
     if not indices:
         return ItemWords()
     kept = sorted(sorted(indices, key=lambda i: -item_probability[i])[:MAX_ITEM_WORDS])
@@ -60,6 +62,12 @@ def _governing_verb(token: Token | None) -> Token | None:
         if token.pos_ == "VERB" and token.lemma_.lower() not in LIGHT_VERBS:
             return token
     return None
+
+
+def _known_share(bag: dict[str, float], model: nlu_model.NluModel) -> float:
+    vocabulary = model.intent.named_steps["dictvectorizer"].vocabulary_
+    words = [key for key in bag if key.startswith("w:") and key[2:].isalpha()]
+    return sum(key in vocabulary for key in words) / len(words) if words else 0.0
 
 
 def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
@@ -90,10 +98,17 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     negated = negated_tokens(doc)
     tags = ["none" if i in negated else tag for i, tag in enumerate(tags)]
 
-    probabilities = model.intent.predict_proba([nlu_model.bag_of_words(doc)])[0]
+    bag = nlu_model.bag_of_words(doc)
+    probabilities = model.intent.predict_proba([bag])[0]
     best = probabilities.argmax()
     intent, confidence = model.intent.classes_[best], float(probabilities[best])
     item = _item_words(doc, tags, item_probability)
+    if _known_share(bag, model) < MIN_KNOWN_WORDS:
+        return _unknown(text, "I don't know those words")
+    if confidence < MIN_INTENT_CONFIDENCE:  # a fragment naming a thing ("the cup") is a request
+        if not item:
+            return _unknown(text, "I'm not sure what you mean")
+        intent = "request"
     target = _target(doc, tags, users, speaker)
     negated_words = tuple(doc[i].lemma_.lower() for i in sorted(negated))
 
