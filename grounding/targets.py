@@ -5,7 +5,8 @@ from difflib import get_close_matches
 
 # Words for people: "you" is the robot and "it" is never a person.
 SPEAKER_WORDS = frozenset({"i", "me", "myself", "my", "mine", "we", "us"})
-OTHER_PERSON_WORDS = frozenset({"he", "him", "she", "her", "they", "them", "himself", "herself"})
+# "they"/"them" are left out: on a table they are nearly always things ("pass them here").
+OTHER_PERSON_WORDS = frozenset({"he", "him", "she", "her", "himself", "herself"})
 
 
 def resolve_person(word: str, users: tuple[str, ...], speaker: str) -> str | None:

@@ -15,6 +15,7 @@ LIGHT_VERBS = frozenset({
     "like", "love", "require", "find", "see", "use", "go", "try", "start", "let", "make",
     "would", "could", "can", "may", "be", "do", "help", "put", "show", "offer", "lend",
     "borrow", "reach", "send", "wish", "prefer", "hope", "fancy", "deliver", "provide",
+    "stop", "keep", "begin", "continue", "finish", "manage",
 })
 
 # Linking verbs of the feeling structure ("I am thirsty", "I feel cold", "I'm getting hungry").

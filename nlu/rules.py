@@ -57,8 +57,10 @@ def negated_tokens(doc: Doc) -> set[int]:
 
 
 def _noun_group(noun: Token) -> list[Token]:
-    """The noun with its compounds and an "of" complement: "sports ball", "cup of tea"."""
-    group = [noun] + [c for c in noun.children if c.dep_ == "compound" and c.pos_ in NOUNS]
+    """The noun with its compounds, adjectives and an "of" complement: "sports ball",
+    "Italian food", "cup of tea"."""
+    group = [noun] + [c for c in noun.children if (c.dep_ == "compound" and c.pos_ in NOUNS)
+                      or (c.dep_ == "amod" and c.pos_ == "ADJ")]
     for prep in (c for c in noun.children if c.dep_ == "prep" and c.lower_ == "of"):
         group += [c for c in prep.children if c.dep_ == "pobj" and c.pos_ in NOUNS]
     return group
@@ -118,7 +120,7 @@ def _feeling(doc: Doc, users: frozenset[str]) -> list[Token]:
         participle = token.tag_ in {"VBN", "VBG"} and token.dep_ in {"ROOT", "conj", "ccomp"} \
             and any(c.dep_ in {"auxpass", "aux"} and c.lemma_ == "be" for c in token.children) \
             and token.lemma_.lower() not in LIGHT_VERBS | LINKING_VERBS \
-            and not any(c.dep_ in {"dobj", "xcomp", "prep"} for c in token.children)
+            and not any(c.dep_ in {"dobj", "xcomp"} for c in token.children)
         adjective_root = token.pos_ == "ADJ" and token.dep_ == "ROOT"
         if not (linked or participle or adjective_root) or token.pos_ not in FEELING_POS:
             continue
@@ -160,6 +162,24 @@ def _transitive(doc: Doc, users: frozenset[str]) -> list[Token]:
             if token.dep_ == "conj" and token.head.pos_ not in NOUNS:
                 continue
             found += _noun_group(token)
+        elif token.dep_ in {"npadvmod", "advmod", "appos"} and token.lower_ not in PLACEHOLDERS \
+                and not is_person(token, users) and token.pos_ in NOUNS | {"ADV"} \
+                and any(c.dep_ in {"det", "poss"} for c in token.children) \
+                and (token.head.lemma_.lower() in GIVING_VERBS or token.dep_ == "appos"):
+            found += _noun_group(token)  # "Hand me the clock": the small model's misparsed object
+    return found
+
+
+def _situation(doc: Doc, users: frozenset[str]) -> list[Token]:
+    """Feeling/vague without a named item: "I'm on a diet", "The baby won't stop crying"."""
+    found = []
+    for token in doc:
+        if token.dep_ == "pobj" and token.pos_ in NOUNS and token.head.head.lemma_ == "be" \
+                and token.head.head.dep_ == "ROOT":
+            found += _noun_group(token)
+        if token.dep_ in {"nsubj", "nsubjpass"} and token.pos_ in NOUNS \
+                and not is_person(token, users) and token.lower_ not in PLACEHOLDERS:
+            found += _noun_group(token)
     return found
 
 
@@ -182,6 +202,7 @@ def label(doc: Doc, users: frozenset[str]) -> RuleLabels:
         ("something-modifier", _placeholders(doc)),
         ("transitive-noun", _transitive(doc, users)),
         ("intransitive-verb", _intransitive(doc)),
+        ("situation", _situation(doc, users)),
     ]
     structure, items = "none", set()
     for name, found in structures:
@@ -191,10 +212,12 @@ def label(doc: Doc, users: frozenset[str]) -> RuleLabels:
         items |= kept
     labels = []
     for token in doc:
-        if token.i in items:
-            labels.append(ITEM)
-        elif is_person(token, users) and token.i not in negated and token.dep_ != "poss":
+        # a person is never the item; "Furong's monkey" is for Furong, "my monkey" says nothing
+        person = is_person(token, users) and (token.dep_ != "poss" or token.lower_ in users)
+        if person and token.i not in negated:
             labels.append(TARGET)
+        elif token.i in items and not is_person(token, users):
+            labels.append(ITEM)
         else:
             labels.append(NONE)
     return RuleLabels(structure, tuple(labels))

@@ -4,6 +4,7 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.tokens import Doc, Token
 
 from grounding.targets import resolve_person
@@ -13,12 +14,10 @@ from nlu.lexicon import LIGHT_VERBS
 from nlu.parse import MAX_CHARS, parse
 from nlu.rules import ITEM, TARGET, negated_tokens
 from nlu.understanding import ItemWords, Kind, RequestType, Understanding
-from nlu.vocabulary import english_share
 
 MAX_ITEM_WORDS = 3
-MIN_ENGLISH_SHARE = 0.5
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
-MIN_KNOWN_WORDS = 0.5  # share of words the utterance classifier has seen in training
+MIN_KNOWN_WORDS = 0.5  # without a stop word, the share of words seen in training (or names)
 CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
 INTENT_KINDS = {"request": Kind.REQUEST, "yes": Kind.YES, "no": Kind.NO,
                 "never_mind": Kind.NEVER_MIND, "other_one": Kind.OTHER_ONE}
@@ -64,10 +63,17 @@ def _governing_verb(token: Token | None) -> Token | None:
     return None
 
 
-def _known_share(bag: dict[str, float], model: nlu_model.NluModel) -> float:
+def _looks_unknown(doc: Doc, model: nlu_model.NluModel, users: tuple[str, ...]) -> bool:
+    """Foreign text and gibberish: no English stop word (spaCy's list) and mostly words that
+    neither the training corpus, the catalog nor the users' names contain."""
+    words = [t for t in doc if t.is_alpha]
+    if not words or any(t.lower_ in STOP_WORDS for t in words):
+        return not words
     vocabulary = model.intent.named_steps["dictvectorizer"].vocabulary_
-    words = [key for key in bag if key.startswith("w:") and key[2:].isalpha()]
-    return sum(key in vocabulary for key in words) / len(words) if words else 0.0
+    names = {u.lower() for u in users}
+    known = [f"w:{t.lower_}" in vocabulary or t.lower_ in names or t.lemma_.lower() in model.object_words
+             for t in words]
+    return sum(known) / len(known) < MIN_KNOWN_WORDS
 
 
 def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
@@ -87,10 +93,9 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     if not any(ch.isalpha() for ch in text):
         return _unknown(text, "there are no words in that")
     doc = parse(text)
-    if english_share([t.text for t in doc if not t.is_punct]) < MIN_ENGLISH_SHARE:
-        return _unknown(text, "I only understand English")
-
     model = nlu_model.load()
+    if _looks_unknown(doc, model, users):
+        return _unknown(text, "I only understand English, and I don't know those words")
     user_set = frozenset(u.lower() for u in users)
     rows = sentence_features(doc, user_set, model.object_words)
     tags = list(model.crf.predict_single(rows))
@@ -103,8 +108,6 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     best = probabilities.argmax()
     intent, confidence = model.intent.classes_[best], float(probabilities[best])
     item = _item_words(doc, tags, item_probability)
-    if _known_share(bag, model) < MIN_KNOWN_WORDS:
-        return _unknown(text, "I don't know those words")
     if confidence < MIN_INTENT_CONFIDENCE:  # a fragment naming a thing ("the cup") is a request
         if not item:
             return _unknown(text, "I'm not sure what you mean")

@@ -201,7 +201,8 @@ feedback_no: ["no", "nope", "nah", "no thanks", "not that one", "wrong", "wrong 
   "incorrect", "no, that's not it", "not quite", "no way", "negative", "that's not what I meant",
   "not this one", "no, try again", "no, guess again", "that's not right", "hmm, no", "no, sorry",
   "definitely not", "no, not that", "that isn't it", "no, no", "not really", "I don't think so",
-  "no, I didn't mean that", "nope, wrong item", "no, that's the wrong thing", "uh, no"]
+  "no, I didn't mean that", "nope, wrong item", "no, that's the wrong thing", "uh, no",
+  "neither", "neither of them", "none of them", "neither, sorry", "none of those", "not those"]
 feedback_other: ["the other one", "no, the other one", "the other one, please", "not this, the other",
   "other one", "the other", "I meant the other one", "no, the other thing", "the other one instead",
   "try the other one", "give me the other one", "nope, the other one"]
