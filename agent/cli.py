@@ -123,12 +123,11 @@ def build_parser() -> argparse.ArgumentParser:
     sessions.add_argument("--dir", help="the sessions directory (default ./sessions)")
     sessions.set_defaults(handler=_sessions)
 
-    try:
-        from agent import sim_command
-    except ImportError:
-        sim_command = None
-    if sim_command is not None:
-        sim_command.register(sub)
+    from agent import bench, report, sim_command
+
+    report.register(sub)
+    bench.register(sub)
+    sim_command.register(sub)
     return parser
 
 

@@ -99,7 +99,7 @@ def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
     baseline = analysis.baseline_features @ BASELINE
     baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
     gold = {_lemma(w) for w in case.item_words} | {w.lower() for w in case.item_words}
-    extracted = set(u.item.words[:MAX_KEYWORDS])
+    extracted = {form for w in u.item.words[:MAX_KEYWORDS] for form in (w, _lemma(w))}
     item_ok = bool(gold & extracted) if case.item_words else True
     place_ok = (u.target or case.speaker) == (case.target or case.speaker)
     return CaseResult(analysis, tuple(order), reciprocal_rank(order, case.expected),

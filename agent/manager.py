@@ -12,7 +12,7 @@ from agent.policy import Policy
 from agent.robot import Robot, TextOnly
 from agent.session_log import SessionLog
 from agent.state import RequestState
-from grounding.ranking import Query, Ranking, rank, ruled_out
+from grounding.ranking import Query, Ranking, named, rank, ruled_out
 from nlu import Kind, Understanding, understand
 
 TARGET_ONLY_KINDS = {Kind.REQUEST, Kind.NO_INFO, Kind.COMMAND}
@@ -94,6 +94,9 @@ class DialogueManager:
                 return self._accept(replace(request, target=u.target or request.target), chosen)
         if u.kind is Kind.NO_INFO or (u.kind in TARGET_ONLY_KINDS and not u.item and u.target):
             return self._refine(u, request)
+        if len(request.offered) == 1 and named(u.item.words, request.offered):
+            # "the bottle please" / "yes, the bottle" while the bottle is on offer: a yes
+            return self._accept(replace(request, target=u.target or request.target), request.offered[0])
         return self._start(u, abandoned=request)
 
     def _start(self, u: Understanding, abandoned: RequestState | None = None):

@@ -10,6 +10,7 @@ import json
 import sys
 from dataclasses import dataclass
 from functools import lru_cache
+from importlib import import_module
 from pathlib import Path
 
 import numpy as np
@@ -37,7 +38,7 @@ class RankerModel:
 def _fingerprint() -> str:
     digest = hashlib.sha256(nlu_model.fingerprint().encode())
     for path in (FIT_CORPUS, CATALOG_PATH, Path(ranking.__file__), Path(fitting.__file__),
-                 Path(evaluate.__file__), Path(object_index_module.__file__)):
+                 Path(evaluate.__file__), Path(object_index_module.__file__), Path(import_module("nlu.understand").__file__)):
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 

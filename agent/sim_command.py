@@ -26,13 +26,13 @@ def register(subparsers) -> None:
     ho.add_argument("--items", default=None, help="comma-separated scene items (default: seeded)")
     ho.add_argument("--users", default=None, help="comma-separated users (default: catalog users)")
     ho.add_argument("--json", action="store_true", help="print one JSON line")
-    ho.set_defaults(func=_handover)
+    ho.set_defaults(handler=_handover)
 
     be = sub.add_parser("bench", help="timing, perception and success numbers as JSON")
     be.add_argument("--items", default="banana,cup,book,apple", help="comma-separated items")
     be.add_argument("--all", action="store_true", help="every catalog item")
     be.add_argument("--trials", type=int, default=3, help="seeded runs per item and user")
-    be.set_defaults(func=_bench)
+    be.set_defaults(handler=_bench)
 
 
 def _split(text: str | None) -> list[str] | None:

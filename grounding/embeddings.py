@@ -85,7 +85,11 @@ CACHE_SIZE = 8192
 
 def encode(texts: list[str]) -> np.ndarray:
     """Unit-length MiniLM embeddings, one row per text; repeated texts come from a cache."""
-    found = {t: _CACHE[t] for t in texts if t in _CACHE}
+    found = {}
+    for text in texts:
+        if text in _CACHE:
+            _CACHE.move_to_end(text)  # least recently used goes first
+            found[text] = _CACHE[text]
     missing = [t for t in dict.fromkeys(texts) if t not in found]
     if missing:
         for text, vector in zip(missing, encode_batch(missing)):

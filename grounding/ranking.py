@@ -130,8 +130,13 @@ def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
     return _ranking(list(candidates), total[rows], reference)
 
 
+def named(words: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
+    """Scene objects one of the words names, by a word of their name or an alias."""
+    index = object_index()
+    wanted = set(words)
+    return frozenset(name for name in scene if index.label_words[index.position(name)] & wanted)
+
+
 def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
     """Scene objects a negated word names ("not the fork" rules out the fork)."""
-    index = object_index()
-    words = set(negated)
-    return frozenset(name for name in scene if index.label_words[index.position(name)] & words)
+    return named(negated, scene)

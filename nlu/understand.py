@@ -48,11 +48,19 @@ def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> Ite
     end = max(t.i for t in tokens) + 1
     span = [t for t in doc[start:end] if t.pos_ not in {"DET", "PUNCT"}]
     return ItemWords(
-        words=tuple(t.lemma_.lower() for t in tokens),
+        words=tuple(_keyword(t) for t in tokens),
         phrase=" ".join(t.text for t in span).lower(),
         head=head.lemma_.lower() if head is not None else None,
         verb=verb.lemma_.lower() if verb is not None else None,
     )
+
+
+def _keyword(token: Token) -> str:
+    """Nouns and plain verbs by lemma ("apples" -> "apple"); participles and adjectives as said,
+    since "parched" and "pouring" mean more than "parch" and "pour"."""
+    if token.pos_ in {"NOUN", "PROPN"} or token.tag_ in {"VB", "VBD", "VBZ", "VBP"}:
+        return token.lemma_.lower()
+    return token.lower_
 
 
 def _governing_verb(token: Token | None) -> Token | None:
@@ -122,6 +130,8 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
         kind = INTENT_KINDS[intent]
     if kind is Kind.NO and (item or target or negated_words):
         kind = Kind.NO_INFO
+    if kind is Kind.YES and item:  # "the bottle please", "yes, the cup": it names a thing
+        kind = Kind.REQUEST
     if kind is Kind.REQUEST and not item and target is None:
         return _unknown(text, "I couldn't tell what you would like")
 

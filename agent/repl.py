@@ -1,0 +1,364 @@
+"""`handover chat`: talk to the robot. A rich REPL over one DialogueManager and one session log.
+
+    handover chat                                   # food, kitchen and indoor items; sim on
+    handover chat --no-sim --items bottle,apple,book
+    printf 'I am thirsty\\nyes\\n' | handover chat --no-sim --items bottle,apple,book
+
+Everything slow (spaCy, MiniLM, the ranker, the simulator) is loaded before the first prompt.
+A turn that goes wrong is apologised for, logged and skipped: bad input never ends the chat.
+"""
+from __future__ import annotations
+
+import io
+import os
+import sys
+import time
+import unicodedata
+
+from rich.console import Console
+from rich.markup import escape
+from rich.table import Table
+
+from agent.cases import InputError
+
+# agent.decision, agent.manager and nlu import spaCy (seconds): they load in _build, after the
+# arguments are checked, so a typo in --items is answered at once.
+
+DEFAULT_CATEGORIES = ("food", "kitchen", "indoor")
+ECHO_CHARS = 160          # how much of a piped line is echoed back
+LOG_TEXT_CHARS = 2000     # how much of a line that crashed a turn goes into the log
+
+HELP = """\
+Type what you need in plain English, e.g. "I am thirsty", "something to read for Furong".
+Answer my question with yes or no, or steer me: "no, something sour", "not for me, for Furong".
+  /why    the ranking behind my last suggestion (scores and probabilities)
+  /scene  the objects on the table
+  /users  the people at the table
+  /reset  forget the open request
+  /help   this text
+  /quit   end the chat (Ctrl-D and Ctrl-C work too)"""
+
+
+# -- arguments ------------------------------------------------------------------------------------
+def _split(text: str | None) -> list[str]:
+    return [part.strip() for part in (text or "").split(",") if part.strip()]
+
+
+def _resolve(names: list[str], valid: tuple[str, ...], what: str) -> tuple[str, ...]:
+    """Catalog names, case-insensitively; an unknown one is an InputError listing the valid ones."""
+    by_lower = {name.lower(): name for name in valid}
+    unknown = [name for name in names if name.lower() not in by_lower]
+    if unknown:
+        raise InputError(f"unknown {what}{'s' if len(unknown) > 1 else ''}: {', '.join(unknown)} "
+                         f"(valid: {', '.join(valid)})")
+    resolved = tuple(dict.fromkeys(by_lower[name.lower()] for name in names))
+    return resolved
+
+
+def scene_and_people(args) -> tuple[tuple[str, ...], tuple[str, ...], str]:
+    """(scene, users, speaker) from the chat arguments; InputError for anything unknown."""
+    from grounding.catalog import load_catalog
+
+    catalog = load_catalog()
+    items, categories = _split(getattr(args, "items", None)), _split(getattr(args, "categories", None))
+    if getattr(args, "items", None) is not None and not items:
+        raise InputError(f"--items is empty (valid: {', '.join(catalog.names)})")
+    if getattr(args, "categories", None) is not None and not categories:
+        raise InputError(f"--categories is empty (valid: {', '.join(catalog.categories)})")
+    scene: tuple[str, ...] = ()
+    if categories:
+        scene = catalog.scene_of(_resolve(categories, catalog.categories, "category"))
+    if items:
+        scene = tuple(dict.fromkeys(scene + _resolve(items, catalog.names, "item")))
+    if not scene:
+        scene = catalog.scene_of(DEFAULT_CATEGORIES)
+
+    raw_users = getattr(args, "users", None)
+    users = _split(raw_users) if raw_users is not None else ["host", "Furong"]
+    if not users:
+        raise InputError("--users is empty (e.g. --users host,Furong)")
+    bad = [u for u in users if not u.replace("-", "").replace("_", "").isalnum()]
+    if bad:
+        raise InputError(f"bad user name(s): {', '.join(bad)} (one word each, e.g. host,Furong)")
+    lowered = [u.lower() for u in users]
+    if len(set(lowered)) != len(lowered):
+        raise InputError(f"--users has a name twice: {', '.join(users)}")
+    speaker = getattr(args, "speaker", None) or users[0]
+    if speaker.lower() not in lowered:
+        raise InputError(f"unknown user: {speaker} (valid: {', '.join(users)})")
+    speaker = users[lowered.index(speaker.lower())]
+    return scene, tuple(users), speaker
+
+
+# -- output ---------------------------------------------------------------------------------------
+def _console() -> Console:
+    """A console on a private copy of stdout: the simulator moves fd 1 to stderr while it runs
+    (mplib prints from C++), and the chat's own lines must still reach stdout."""
+    try:
+        fd = os.dup(sys.stdout.fileno())
+        encoding = getattr(sys.stdout, "encoding", None) or "utf-8"
+        stream = open(fd, "w", encoding=encoding, errors="replace", buffering=1, closefd=True)
+    except (AttributeError, OSError, ValueError, io.UnsupportedOperation):
+        stream = sys.stdout  # e.g. under pytest's capture: no real file descriptor
+    console = Console(file=stream, highlight=False)
+    console.soft_wrap = not console.is_terminal  # piped: one line per reply, easy to grep
+    return console
+
+
+def printable(text: str, limit: int | None = None) -> str:
+    """Text safe to show: control characters as �, at most `limit` characters."""
+    head = text[:limit] if limit else text
+    clean = "".join(ch if ch == "\t" or unicodedata.category(ch)[0] != "C" else "\N{REPLACEMENT CHARACTER}"
+                    for ch in head)
+    if limit and len(text) > limit:
+        clean += f"… ({len(text):,} characters)"
+    return clean
+
+
+def scene_table(scene: tuple[str, ...]) -> Table:
+    from grounding.catalog import load_catalog
+
+    catalog = load_catalog()
+    table = Table(title=f"on the table ({len(scene)} objects)")
+    for column in ("object", "category", "colour"):
+        table.add_column(column)
+    for name in scene:
+        item = catalog.item(name)
+        table.add_row(name, item.category, item.colour)
+    return table
+
+
+def why_table(ranking) -> Table:
+    table = Table(title="why: the last ranking")
+    for column, justify in (("#", "right"), ("object", "left"), ("score", "right"),
+                            ("probability", "right")):
+        table.add_column(column, justify=justify)
+    for i, (name, score, p) in enumerate(zip(ranking.items, ranking.scores, ranking.probabilities), 1):
+        table.add_row(str(i), name, f"{score:.3f}", f"{p:.3f}")
+    return table
+
+
+def users_line(users: tuple[str, ...], speaker: str) -> str:
+    return "at the table: " + ", ".join(f"{u} (typing)" if u == speaker else u for u in users)
+
+
+def status_line(session) -> str:
+    requests = len(session.rrs)
+    mrr = f"{session.mrr:.3f}" if session.mrr is not None else "-"
+    open_request = " · a question is open" if session.request and session.request.offered else ""
+    return f"session MRR {mrr} · {requests} request{'s' if requests != 1 else ''} · " \
+           f"{session.turns} turn{'s' if session.turns != 1 else ''}{open_request}"
+
+
+# -- the chat -------------------------------------------------------------------------------------
+class Chat:
+    def __init__(self, console: Console, manager, log, robot_kind: str):
+        self.console = console
+        self.manager = manager
+        self.log = log
+        self.robot_kind = robot_kind
+
+    @property
+    def session(self):
+        return self.manager.session
+
+    def say(self, text: str, style: str = "bold cyan") -> None:
+        self.console.print(f"[{style}]robot:[/] {escape(printable(text))}")
+
+    def note(self, text: str) -> None:
+        self.console.print(f"[dim]{escape(text)}[/dim]")
+
+    def _log(self, record: dict) -> None:
+        try:
+            self.log.append(record)
+        except Exception:  # noqa: BLE001 - a full disk must not end the chat
+            pass
+
+    def command(self, line: str) -> bool:
+        """A slash command; False means quit."""
+        name = line.split()[0].lower() if line.split() else "/"
+        if name in {"/quit", "/exit", "/q"}:
+            return False
+        if name == "/why":
+            ranking = self.session.last_ranking
+            if ranking is None or not ranking.items:
+                self.note("no ranking yet: ask for something first")
+            else:
+                self.console.print(why_table(ranking))
+        elif name == "/scene":
+            self.console.print(scene_table(self.session.scene))
+        elif name == "/users":
+            self.note(users_line(self.session.users, self.session.speaker))
+        elif name == "/reset":
+            had = self.session.request is not None
+            self.manager.reset()
+            self.say("OK, I forgot that request. What would you like?" if had
+                     else "Nothing was open. What would you like?")
+        elif name in {"/help", "/?"}:
+            self.console.print(escape(HELP))
+        else:
+            self.note(f"unknown command {printable(name, 40)}: try /help")
+        self._log({"event": "command", "command": name, "time": time.time()})
+        return True
+
+    def utterance(self, text: str) -> None:
+        try:
+            if self.console.is_terminal and self.robot_kind == "sim":
+                with self.console.status("thinking...", spinner="dots"):
+                    turn = self.manager.turn(text)
+            else:
+                turn = self.manager.turn(text)
+        except Exception as exc:  # noqa: BLE001 - one bad turn never ends the chat
+            self.failed(text, exc)
+            return
+        self.show(turn)
+
+    def failed(self, text: str, exc: Exception) -> None:
+        try:
+            self.say("Sorry, something went wrong on my side with that; please try again.",
+                     style="bold red")
+        except Exception:  # noqa: BLE001
+            pass
+        self._log({"event": "error", "user": text[:LOG_TEXT_CHARS], "time": time.time(),
+                   "error": f"{type(exc).__name__}: {exc}"[:LOG_TEXT_CHARS]})
+
+    def show(self, turn) -> None:
+        from agent.decision import Action
+
+        self.say(turn.reply)
+        outcome = turn.outcome
+        if turn.decision.action is Action.HAND_OVER and outcome is not None:
+            mark = "[green]done[/]" if outcome.success else "[red]failed[/]"
+            self.console.print(f"  {mark} {escape(turn.decision.command or '')}: "
+                               f"{escape(printable(outcome.detail))}")
+            if outcome.snapshot:
+                self.console.print(f"  snapshot: {escape(outcome.snapshot)}")
+        self.note(status_line(self.session))
+
+    def goodbye(self) -> None:
+        session = self.session
+        requests = len(session.rrs)
+        mrr = f"{session.mrr:.3f}" if session.mrr is not None else "-"
+        self._log({"event": "end", "time": time.time(), "turns": session.turns,
+                   "requests": requests, "session_mrr": session.mrr})
+        self.say(f"Goodbye. Session MRR {mrr} over {requests} request{'s' if requests != 1 else ''}.")
+        self.console.print(f"session log: {escape(str(self.log.path))}")
+
+
+def _read_line(interactive: bool) -> str:
+    """The next line of input, without its newline; EOFError at the end."""
+    if interactive:
+        return input("you> ")
+    line = sys.stdin.readline()
+    if not line:
+        raise EOFError
+    return line.rstrip("\r\n")
+
+
+def _build(args, console: Console, scene, users, speaker):
+    """(manager, robot, robot kind, notices): loads everything before the first prompt."""
+    from agent.manager import DialogueManager, Session, new_manager
+    from agent.robot import TextOnly
+
+    notices: list[str] = []
+    robot, kind = None, "text"
+    if not getattr(args, "no_sim", False):
+        from agent.sim_robot import SimRobot, SimUnavailable
+        try:
+            robot, kind = SimRobot(scene, users, background=True), "sim"
+        except SimUnavailable as exc:
+            notices.append(f"{exc}; text only")
+    manager = new_manager(scene, users, speaker, robot=TextOnly())
+    # spaCy, the CRF and MiniLM load on first use: do that now, on a scratch session
+    try:
+        scratch = DialogueManager(Session(scene, users, speaker), manager.weights, manager.policy)
+        scratch.turn("I would like something to drink")
+    except Exception:  # noqa: BLE001 - only a warm-up; the first real turn reports any problem
+        pass
+    if robot is not None:
+        from agent.sim_robot import SimUnavailable
+        try:
+            robot.wait_ready()
+            if robot.notice:
+                notices.append(robot.notice)
+        except SimUnavailable as exc:
+            notices.append(f"{exc}; text only")
+            robot.close()
+            robot, kind = None, "text"
+    manager.robot = robot or TextOnly()
+    return manager, robot, kind, notices
+
+
+def run_chat(args) -> int:
+    scene, users, speaker = scene_and_people(args)  # InputError -> one line, exit 2 (cli.main)
+    console = _console()
+    interactive = sys.stdin.isatty()
+    if interactive:
+        try:
+            import readline  # noqa: F401 - line editing and history for input()
+        except ImportError:
+            pass
+    try:
+        sys.stdin.reconfigure(errors="replace")  # binary garbage on stdin is just bad words
+    except (AttributeError, ValueError):
+        pass
+
+    started = time.perf_counter()
+    if console.is_terminal:
+        label = "loading... (language models" + ("" if getattr(args, "no_sim", False) else ", simulation") + ")"
+        with console.status(label, spinner="dots"):
+            manager, robot, kind, notices = _build(args, console, scene, users, speaker)
+    else:
+        manager, robot, kind, notices = _build(args, console, scene, users, speaker)
+    loaded_s = time.perf_counter() - started
+
+    from agent.session_log import SessionLog, sessions_dir
+    log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
+                     {"scene": list(scene), "users": list(users), "speaker": speaker,
+                      "robot": kind, "rendering": bool(robot and robot.rendering)})
+    manager.session.log = log
+    if robot is not None and robot.rendering:
+        robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
+
+    chat = Chat(console, manager, log, kind)
+    for notice in notices:
+        console.print(f"[yellow]{escape(notice)}[/yellow]")
+    console.print(scene_table(scene))
+    chat.note(users_line(users, speaker) + f" · robot: {'simulated Panda' if kind == 'sim' else 'text only'}"
+              f" · ready in {loaded_s:.1f} s")
+    other = f" for {users[-1]}" if len(users) > 1 else ""
+    chat.say(f"Hello {speaker}! Tell me what you need, e.g. \"I am thirsty\" or \"something to "
+             f"read{other}\", and answer my questions with yes or no. /help for commands.")
+    try:
+        while True:
+            try:
+                line = _read_line(interactive)
+            except EOFError:
+                if interactive:
+                    console.print()
+                break
+            except KeyboardInterrupt:
+                console.print()
+                break
+            if not interactive:
+                shown = printable(line, ECHO_CHARS)
+                console.print(f"[bold]you>[/] {escape(shown)}")
+            stripped = line.strip()
+            try:
+                if stripped.startswith("/"):
+                    if not chat.command(stripped):
+                        break
+                    continue
+                chat.utterance(line)
+            except KeyboardInterrupt:
+                console.print()
+                break
+            except Exception as exc:  # noqa: BLE001 - e.g. a console that cannot show a reply
+                chat.failed(line, exc)
+    finally:
+        chat.goodbye()
+        log.close()
+        if robot is not None:
+            robot.close()
+        console.file.flush()
+    return 0

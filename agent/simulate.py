@@ -1,0 +1,226 @@
+"""Simulated users: each episode is a person who wants one item for one person.
+
+One JSON object per line:
+    {"id", "scene", "users", "speaker", "opening", "goal", "target", "hints": [...]}
+(`users` defaults to the catalog's users, `speaker` to the first user, `target` to the speaker,
+`hints` to none.)
+
+The simulated person says `opening`, then answers every question truthfully and simply:
+    proposal of the goal, for the target      -> "yes"
+    proposal of the goal, for someone else    -> "no, it's for <target>" ("for me" for the speaker)
+    proposal of another item                  -> the next unused hint, then a plain "no"
+    choice question offering the goal         -> "the <goal>" (", for <target>" if the agent's
+                                                 question is for someone else)
+    choice question without the goal          -> "neither"
+The episode succeeds when the agent hands the goal to the target within MAX_PROPOSALS
+proposals (a choice question counts as a proposal, and as a question). It fails on a wrong
+hand-over, on "nothing fits", "give up", "not understood", or anything else that ends the
+request without the goal.
+"""
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from agent.cases import InputError, _strings, check_people, check_scene, json_lines
+from agent.decision import Action
+
+MAX_PROPOSALS = 6
+MAX_TURNS = 20          # a safety net: an episode that neither succeeds nor fails stops here
+REQUIRED = ("id", "scene", "opening", "goal")
+KNOWN = {"id", "scene", "users", "speaker", "opening", "goal", "target", "hints"}
+
+
+@dataclass(frozen=True)
+class Episode:
+    id: str
+    scene: tuple[str, ...]
+    users: tuple[str, ...]
+    speaker: str
+    opening: str
+    goal: str
+    target: str
+    hints: tuple[str, ...]
+
+
+@dataclass
+class EpisodeResult:
+    id: str
+    success: bool
+    proposals: int = 0
+    questions: int = 0
+    turns: list[dict] = field(default_factory=list)
+    reason: str = ""
+
+    @property
+    def rr(self) -> float:
+        return 1.0 / self.proposals if self.success and self.proposals else 0.0
+
+    def record(self) -> dict:
+        return {"id": self.id, "success": self.success, "proposals": self.proposals,
+                "questions": self.questions, "turns": self.turns}
+
+
+# -- reading --------------------------------------------------------------------------------
+def read_episodes(path: Path) -> list[Episode]:
+    from grounding.catalog import load_catalog
+
+    catalog = load_catalog()
+    episodes, seen = [], {}
+    for number, record in json_lines(path):
+        where = f"{path}:{number}"
+        missing = [f for f in REQUIRED if f not in record]
+        if missing:
+            raise InputError(f"{where}: missing field(s) {', '.join(missing)}")
+        unknown = sorted(set(record) - KNOWN)
+        if unknown:
+            raise InputError(f"{where}: unknown field(s) {', '.join(map(repr, unknown))}; "
+                             f"known: {', '.join(sorted(KNOWN))}")
+        episode_id = str(record["id"])
+        if episode_id in seen:
+            raise InputError(f"{where}: id {episode_id!r} already used on line {seen[episode_id]}")
+        seen[episode_id] = number
+        if not isinstance(record["opening"], str) or not record["opening"].strip():
+            raise InputError(f"{where}: 'opening' must be a non-empty string")
+        scene = _strings(record["scene"], where, "scene")
+        check_scene(scene, where)
+        goal = record["goal"]
+        if not isinstance(goal, str):
+            raise InputError(f"{where}: 'goal' must be one item name")
+        if catalog.unknown([goal]):
+            raise InputError(f"{where}: unknown goal item {goal!r}")
+        if goal not in scene:
+            raise InputError(f"{where}: the goal {goal!r} is not in the scene")
+        users = _strings(record.get("users", list(catalog.users)), where, "users")
+        speaker = record.get("speaker", users[0] if users else catalog.speaker)
+        if not isinstance(speaker, str):
+            raise InputError(f"{where}: 'speaker' must be a name")
+        check_people(users, speaker, where)
+        target = record.get("target", speaker)
+        if not isinstance(target, str) or target not in users:
+            raise InputError(f"{where}: target {target!r} is not one of the users {list(users)}")
+        hints = _strings(record.get("hints", []), where, "hints")
+        if any(not h.strip() for h in hints):
+            raise InputError(f"{where}: a hint is empty")
+        episodes.append(Episode(episode_id, scene, users, speaker, record["opening"], goal,
+                                target, hints))
+    return episodes
+
+
+# -- running --------------------------------------------------------------------------------
+def _for(target: str, speaker: str) -> str:
+    return "me" if target == speaker else target
+
+
+def run_episode(episode: Episode) -> EpisodeResult:
+    from agent.manager import new_manager
+
+    manager = new_manager(episode.scene, episode.users, episode.speaker)
+    result = EpisodeResult(episode.id, success=False)
+    hints = list(episode.hints)
+    text = episode.opening
+    for _ in range(MAX_TURNS):
+        turn = manager.turn(text)
+        decision = turn.decision
+        result.turns.append({"user": text, "agent": turn.reply, "action": decision.action.value})
+        action = decision.action
+        if action is Action.HAND_OVER:
+            right = decision.item == episode.goal and decision.target == episode.target
+            ok = right and (turn.outcome is None or turn.outcome.success)
+            result.success = ok
+            if not right:
+                result.reason = f"handed over the {decision.item} to {decision.target}"
+            elif not ok:
+                result.reason = f"hand-over failed: {turn.outcome.detail}"
+            return result
+        if action not in {Action.PROPOSE, Action.ASK_CHOICE}:
+            result.reason = action.value
+            return result
+        result.proposals += 1
+        if result.proposals > MAX_PROPOSALS:
+            result.proposals = MAX_PROPOSALS
+            result.reason = f"more than {MAX_PROPOSALS} proposals"
+            return result
+        if action is Action.ASK_CHOICE:
+            result.questions += 1
+            if episode.goal in decision.items:
+                text = f"the {episode.goal}"
+                if decision.target != episode.target:
+                    text += f", for {_for(episode.target, episode.speaker)}"
+            else:
+                text = "neither"
+        elif decision.item == episode.goal:
+            text = ("yes" if decision.target == episode.target
+                    else f"no, it's for {_for(episode.target, episode.speaker)}")
+        else:
+            text = hints.pop(0) if hints else "no"
+    result.reason = f"no outcome after {MAX_TURNS} turns"
+    return result
+
+
+@dataclass(frozen=True)
+class Summary:
+    episodes: int
+    successes: int
+    mean_proposals: float
+    mean_questions: float
+    mrr: float
+
+    @property
+    def success_rate(self) -> float:
+        return self.successes / self.episodes if self.episodes else 0.0
+
+
+def summarise(results: list[EpisodeResult]) -> Summary:
+    n = len(results)
+    return Summary(
+        episodes=n,
+        successes=sum(r.success for r in results),
+        mean_proposals=sum(r.proposals for r in results) / n if n else 0.0,
+        mean_questions=sum(r.questions for r in results) / n if n else 0.0,
+        mrr=sum(r.rr for r in results) / n if n else 0.0)
+
+
+def write_results(results: list[EpisodeResult], path: Path) -> None:
+    from grounding.store import write_atomic
+
+    lines = "".join(json.dumps(r.record(), ensure_ascii=False) + "\n" for r in results)
+    write_atomic(path, lines.encode("utf-8"))
+
+
+def run_episodes(path: Path, out: Path | None = None, quiet: bool = False) -> int:
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.progress import Progress
+    from rich.table import Table
+
+    episodes = read_episodes(Path(path))  # InputError -> exit 2 in cli
+    console = Console(highlight=False)
+    results = []
+    with Progress(console=console, transient=True, disable=quiet) as progress:
+        task = progress.add_task("simulating", total=len(episodes))
+        for episode in episodes:
+            results.append(run_episode(episode))
+            progress.advance(task)
+    if out is not None:
+        write_results(results, Path(out))
+
+    summary = summarise(results)
+    table = Table(title=f"handover simulate {path}")
+    for column in ("episodes", "success rate", "mean proposals", "mean questions", "MRR"):
+        table.add_column(column, justify="right")
+    table.add_row(str(summary.episodes), f"{summary.success_rate:.1%} ({summary.successes})",
+                  f"{summary.mean_proposals:.2f}", f"{summary.mean_questions:.2f}",
+                  f"{summary.mrr:.3f}")
+    console.print(table)
+    failures = [(e, r) for e, r in zip(episodes, results) if not r.success]
+    if failures:
+        failed = Table(title="failed episodes")
+        for column in ("id", "opening", "goal", "target", "why", "proposals"):
+            failed.add_column(column)
+        for episode, result in failures:
+            failed.add_row(escape(episode.id), escape(episode.opening), escape(episode.goal),
+                           escape(episode.target), escape(result.reason), str(result.proposals))
+        console.print(failed)
+    return 0
