@@ -4,12 +4,12 @@ VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
 
-.PHONY: chat test setup render-deps models bench report clean
+.PHONY: chat test setup render-deps browser models clean
 
 chat: setup
 	$(BIN)/handover chat $(ARGS)
 
-test: setup
+test: setup browser
 	$(BIN)/python -m pytest $(PYTEST_ARGS)
 
 setup: $(INSTALLED) render-deps models
@@ -27,6 +27,14 @@ render-deps:
 	elif ! ldconfig -p 2>/dev/null | grep -q libvulkan.so.1; then \
 		echo "notice: no Vulkan loader; the simulation will run physics-only (run .ci/install-render.sh as root to render)"; \
 	fi
+
+# Headless Chromium loads the HTML report in its test (skipped, with a reason, without it).
+browser:
+	@if command -v chromium >/dev/null; then :; \
+	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
+		export DEBIAN_FRONTEND=noninteractive; apt-get update -qq && \
+		apt-get install -y -qq --no-install-recommends chromium >/dev/null && echo "installed chromium"; \
+	else echo "notice: no chromium; the report's browser test will be skipped"; fi
 
 # Robot assets from the mani-skill wheel, the NLU model, ranker weights: built when missing or stale.
 models: $(INSTALLED)
