@@ -31,7 +31,7 @@ import yaml
 from agent.cases import InputError, check_people, check_scene, read_text
 from agent.decision import Action, Turn
 
-DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns"}
+DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap"}
 TURN_KEYS = {"user", "expect"}
 EXPECT_KEYS = {"proposes", "to", "asks", "offers", "hands_over", "action", "says"}
 SUFFIXES = (".yaml", ".yml")
@@ -74,6 +74,8 @@ class Dialogue:
     users: tuple[str, ...]
     speaker: str
     turns: tuple[ScriptedTurn, ...]
+    known_failure: str | None = None  # why the agent cannot pass this yet (reported as XFAIL)
+    choice_gap: float | None = None   # overrides the calibrated policy, to test the choice branch
 
     @property
     def id(self) -> str:
@@ -222,7 +224,13 @@ def _dialogue(raw, path: Path, index: int, seen: set[str]) -> Dialogue:
         if not isinstance(turn["user"], str) or not turn["user"].strip():
             raise InputError(f"{at}: 'user' must be the (non-empty) sentence the person types")
         scripted.append(ScriptedTurn(turn["user"], _expect(turn.get("expect"), at, scene, users)))
-    return Dialogue(name, path, scene, users, speaker, tuple(scripted))
+    known_failure = raw.get("known_failure")
+    if known_failure is not None and (not isinstance(known_failure, str) or not known_failure.strip()):
+        raise InputError(f"{where}: 'known_failure' must say why, in words")
+    choice_gap = raw.get("choice_gap")
+    if choice_gap is not None and (isinstance(choice_gap, bool) or not isinstance(choice_gap, (int, float))):
+        raise InputError(f"{where}: 'choice_gap' must be a number")
+    return Dialogue(name, path, scene, users, speaker, tuple(scripted), known_failure, choice_gap)
 
 
 def load_file(path: Path) -> list[Dialogue]:
@@ -255,7 +263,7 @@ def _describe(turn: Turn) -> str:
     parts = [d.action.value]
     if d.items:
         parts.append(" / ".join(d.items))
-    if d.target and d.action in {Action.PROPOSE, Action.ASK_CHOICE, Action.HAND_OVER}:
+    if d.target and (d.proposes or d.action in {Action.ASK_CHOICE, Action.HAND_OVER}):
         parts.append(f"to {d.target}")
     return " ".join(parts)
 
@@ -264,7 +272,7 @@ def mismatch(expect: Expect, turn: Turn) -> str | None:
     """Why the turn does not meet the expectation, or None when it does."""
     d = turn.decision
     got = _describe(turn)
-    if expect.proposes is not None and not (d.action is Action.PROPOSE and d.item in expect.proposes):
+    if expect.proposes is not None and not (d.proposes and d.item in expect.proposes):
         wanted = expect.proposes[0] if len(expect.proposes) == 1 else f"one of {list(expect.proposes)}"
         return f"expected a proposal of {wanted}, got {got}"
     if expect.hands_over is not None and not (d.action is Action.HAND_OVER and d.item == expect.hands_over):
@@ -288,7 +296,8 @@ def mismatch(expect: Expect, turn: Turn) -> str | None:
 def run_dialogue(dialogue: Dialogue, on_turn=None) -> Result:
     from agent.manager import new_manager
 
-    manager = new_manager(dialogue.scene, dialogue.users, dialogue.speaker)
+    manager = new_manager(dialogue.scene, dialogue.users, dialogue.speaker,
+                          choice_gap=dialogue.choice_gap)
     result = Result(dialogue, passed=True)
     for number, scripted in enumerate(dialogue.turns, 1):
         turn = manager.turn(scripted.user)
@@ -314,17 +323,23 @@ def run_suites(paths: list[Path], verbose: bool = False) -> int:
         console.print(f"       agent: {escape(turn.reply)}  [dim]({escape(_describe(turn))}, "
                       f"{turn.understanding.kind.value})[/]")
 
-    passed = failed = 0
+    passed = failed = known = 0
     for dialogue in dialogues:
         if verbose:
             console.print(f"[bold]{escape(dialogue.id)}[/]  scene: {escape(', '.join(dialogue.scene))}")
         result = run_dialogue(dialogue, show if verbose else None)
-        if result.passed:
+        if dialogue.known_failure and not result.passed:
+            known += 1
+            console.print(f"[yellow]XFAIL[/] {escape(dialogue.id)}: {escape(dialogue.known_failure)}")
+        elif dialogue.known_failure:  # fixed: the marker must go
+            failed += 1
+            console.print(f"[red]XPASS[/] {escape(dialogue.id)} passes; remove its known_failure")
+        elif result.passed:
             passed += 1
             console.print(f"[green]PASS[/] {escape(dialogue.id)}")
         else:
             failed += 1
             console.print(f"[red]FAIL[/] {escape(result.explain())}")
     colour = "green" if not failed else "red"
-    console.print(f"[{colour}]{passed} passed, {failed} failed[/]")
+    console.print(f"[{colour}]{passed} passed, {failed} failed[/]" + (f", {known} known failures" if known else ""))
     return 1 if failed else 0

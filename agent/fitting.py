@@ -16,9 +16,10 @@ from agent.evaluate import Analysis, score
 from agent.policy import Policy
 
 MAX_PAIRS_PER_CASE = 40
-# A choice question is worth asking when it saves a wrong first proposal at least one time in
-# five: both cost the person a turn, and a wrong guess also costs a "no".
-QUESTION_COST = 0.2
+# A choice question is worth asking when it saves a wrong first proposal about one time in
+# seven or more: both cost the person a turn, and a wrong guess also costs a "no".
+QUESTION_COST = 0.15
+UTILITY_TOLERANCE = 0.002  # the curve is flat near its top: take the fewest questions there
 FLOOR_QUANTILE = 0.03  # at most 3% of answerable requests would be told "nothing fits"
 
 
@@ -57,54 +58,51 @@ def cross_validated_rr(analyses: list[Analysis], folds: int = 5) -> list[float]:
 
 @dataclass(frozen=True)
 class TradeOff:
-    margin: float
+    gap: float
     question_rate: float
     first_offer_success: float
 
 
-def _probabilities(scores: np.ndarray) -> np.ndarray:
-    order = np.sort(scores)[::-1]
-    exp = np.exp(order - order[0])
-    return exp / exp.sum()
+def standardised(analysis: Analysis, weights: np.ndarray) -> np.ndarray:
+    """The candidates' scores on the catalog-standardised scale the dialogue uses."""
+    catalog = analysis.catalog_features @ weights
+    spread = float(catalog.std()) or 1.0
+    return (analysis.features @ weights - np.median(catalog)) / spread
 
 
-def trade_off(analyses: list[Analysis], weights: np.ndarray, margins: list[float]) -> list[TradeOff]:
-    """For each margin: how often the agent would ask, and how often its first offer succeeds."""
+def trade_off(analyses: list[Analysis], weights: np.ndarray, gaps: list[float]) -> list[TradeOff]:
+    """For each gap: how often the agent would ask, and how often its first offer succeeds."""
     rows = []
     for analysis in analyses:
-        scores = analysis.features @ weights
+        scores = standardised(analysis, weights)
         order = np.argsort(-scores)
         hits = analysis.expected_mask[order]
-        p = _probabilities(scores)
-        rows.append((p[0] - p[1] if len(p) > 1 else 1.0, bool(hits[0]), bool(hits[:2].any())))
+        gap = scores[order[0]] - scores[order[1]] if len(scores) > 1 else float("inf")
+        rows.append((gap, bool(hits[0]), bool(hits[:2].any())))
     table = []
-    for margin in margins:
-        asks = [gap < margin for gap, _, _ in rows]
+    for threshold in gaps:
+        asks = [gap < threshold for gap, _, _ in rows]
         success = [top2 if ask else top1 for ask, (_, top1, top2) in zip(asks, rows)]
-        table.append(TradeOff(margin, sum(asks) / len(rows), sum(success) / len(rows)))
+        table.append(TradeOff(threshold, sum(asks) / len(rows), sum(success) / len(rows)))
     return table
 
 
 def calibrate(analyses: list[Analysis], weights: np.ndarray) -> tuple[Policy, list[TradeOff]]:
-    margins = [round(m, 3) for m in np.linspace(0.0, 0.6, 31)]
-    table = trade_off(analyses, weights, margins)
-    best = max(table, key=lambda t: t.first_offer_success - QUESTION_COST * t.question_rate)
-    return Policy(choice_margin=best.margin, nothing_fits_below=nothing_fits_floor(analyses, weights)), table
-
-
-def salience(analysis: Analysis, weights: np.ndarray, mask: np.ndarray) -> float:
-    """How far the best of the masked candidates stands out from the median catalog object."""
-    return float((analysis.features @ weights)[mask].max() - np.median(analysis.catalog_features @ weights))
+    gaps = [round(g, 3) for g in np.linspace(0.0, 1.0, 41)]
+    table = trade_off(analyses, weights, gaps)
+    utility = [t.first_offer_success - QUESTION_COST * t.question_rate for t in table]
+    best = next(t for t, u in zip(table, utility) if u >= max(utility) - UTILITY_TOLERANCE)
+    return Policy(choice_gap=best.gap, nothing_fits_below=nothing_fits_floor(analyses, weights)), table
 
 
 def nothing_fits_floor(analyses: list[Analysis], weights: np.ndarray) -> float:
-    """The salience below which no object in the scene is likely to be what the person wants."""
-    salient = [salience(a, weights, a.expected_mask) for a in analyses if a.expected_mask.any()]
-    return float(np.quantile(salient, FLOOR_QUANTILE))
+    """The standardised score below which the best object is unlikely to be wanted."""
+    best = [standardised(a, weights)[a.expected_mask].max() for a in analyses if a.expected_mask.any()]
+    return float(np.quantile(best, FLOOR_QUANTILE))
 
 
 def floor_detection(analyses: list[Analysis], weights: np.ndarray, floor: float) -> float:
     """Share of requests, with every acceptable object removed, that the floor catches."""
-    caught = [salience(a, weights, ~a.expected_mask) < floor
+    caught = [standardised(a, weights)[~a.expected_mask].max() < floor
               for a in analyses if (~a.expected_mask).any()]
     return sum(caught) / max(len(caught), 1)

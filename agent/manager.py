@@ -88,16 +88,17 @@ class DialogueManager:
             return self._accept(request, request.offered[0])
         if u.kind in {Kind.NO, Kind.OTHER_ONE}:
             return self._next(request.rejecting(request.offered))
-        if len(request.offered) > 1 and u.item:
+        request = replace(request, target=u.target or request.target)
+        if u.item:
             chosen = self._chosen(u, request)
-            if chosen is not None:
-                return self._accept(replace(request, target=u.target or request.target), chosen)
-        if u.kind is Kind.NO_INFO or (u.kind in TARGET_ONLY_KINDS and not u.item and u.target):
+            if chosen is not None:  # "the banana" to "apple or banana?"; "yes, the bottle"
+                return self._accept(request, chosen)
+        elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"
+            return self._offer(request, request.offered, self._ranking(request))
+        if u.kind is Kind.NO_INFO or len(request.offered) > 1 or u.target is None:
+            # "the red fruit" / "something crunchy" while an offer is open: more about the same
             return self._refine(u, request)
-        if len(request.offered) == 1 and named(u.item.words, request.offered):
-            # "the bottle please" / "yes, the bottle" while the bottle is on offer: a yes
-            return self._accept(replace(request, target=u.target or request.target), request.offered[0])
-        return self._start(u, abandoned=request)
+        return self._start(u, abandoned=request)  # "Actually, I'm thirsty": a new request
 
     def _start(self, u: Understanding, abandoned: RequestState | None = None):
         request = RequestState(queries=(), target=u.target or self.session.speaker)
@@ -108,13 +109,11 @@ class DialogueManager:
         return decision, request, ranking, rr
 
     def _refine(self, u: Understanding, request: RequestState):
-        """"No, something sour" / "not for me, for Furong": paper Eq. 4 with the new words."""
-        if u.target and not u.item:  # only the person changes: offer the same item to them
-            request = replace(request, target=u.target)
-            return self._offer(request, request.offered[:1], self._ranking(request))
+        """"No, something sour": paper Eq. 4 with the new words; a bare "no, ..." moves on."""
         request = request.rejecting(request.offered)
-        request = replace(request, target=u.target or request.target,
-                          rejected=request.rejected | ruled_out(u.negated, self.session.scene))
+        request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.session.scene))
+        if not u.item:
+            return self._next(request)
         return self._propose(request.with_query(self._query(u)))
 
     def _next(self, request: RequestState):
@@ -124,9 +123,11 @@ class DialogueManager:
         ranking = self._ranking(request)
         if request.offers >= self.policy.max_offers or not ranking.items:
             return Decision(Action.GIVE_UP), request, ranking, 0.0
-        if request.offers == 0 and ranking.salience / len(request.queries) < self.policy.nothing_fits_below:
-            return Decision(Action.NOTHING_FITS), request, ranking, 0.0
-        if not request.asked_choice and len(ranking.items) > 1 and ranking.margin < self.policy.choice_margin:
+        if ranking.salience < self.policy.nothing_fits_below:
+            # say so, but offer the closest thing: the person may still want it
+            decision, request, _, _ = self._offer(request, ranking.items[:1], ranking)
+            return Decision(Action.NOTHING_FITS, decision.items, decision.target), request, ranking, None
+        if not request.asked_choice and len(ranking.items) > 1 and ranking.gap < self.policy.choice_gap:
             return self._offer(request, ranking.items[:2], ranking)
         return self._offer(request, ranking.items[:1], ranking)
 
@@ -139,9 +140,15 @@ class DialogueManager:
         return Decision(Action.HAND_OVER, (item,), request.target), request, None, 1.0 / request.offers
 
     def _chosen(self, u: Understanding, request: RequestState) -> str | None:
-        """The answer to a choice question, when it clearly names one of the offered items."""
-        answer = rank([self._query(u)], request.offered, self.weights)
-        return answer.best if answer.margin >= self.policy.choice_margin else None
+        """The offered item the answer picks: the one it names, or, failing that, the one it
+        ranks best in the whole scene (if that is on offer)."""
+        by_name = named(u.item.words, request.offered)
+        if len(by_name) == 1:
+            return next(iter(by_name))
+        if len(request.offered) < 2:
+            return None
+        best = rank([self._query(u)], self.session.scene, self.weights, request.rejected).best
+        return best if best in request.offered else None
 
     # -- rank ---------------------------------------------------------------------------------
     def _ranking(self, request: RequestState) -> Ranking:
@@ -163,10 +170,13 @@ class DialogueManager:
 
 
 def new_manager(scene: tuple[str, ...], users: tuple[str, ...], speaker: str,
-                robot: Robot | None = None, log: SessionLog | None = None) -> DialogueManager:
-    """A manager over a fresh session, with the trained weights and calibrated policy."""
+                robot: Robot | None = None, log: SessionLog | None = None,
+                choice_gap: float | None = None) -> DialogueManager:
+    """A manager over a fresh session, with the trained weights and calibrated policy
+    (choice_gap overrides the calibrated one, for exercising the choice-question branch)."""
     from agent.models import ranker
 
     model = ranker()
+    policy = model.policy if choice_gap is None else replace(model.policy, choice_gap=choice_gap)
     return DialogueManager(Session(tuple(scene), tuple(users), speaker, log=log), model.weights,
-                           model.policy, robot)
+                           policy, robot)

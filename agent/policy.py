@@ -10,11 +10,10 @@ MAX_OFFERS = 6
 
 @dataclass(frozen=True)
 class Policy:
-    # Ask "The A or the B?" when the best object is less than this much more likely than the
-    # runner-up (softmax probabilities over the scene).
-    choice_margin: float = 0.05
-    # Say nothing fits when the best scene object stands out from the median catalog object by
-    # less than this (score per utterance).
+    # Scores are standardised over the catalog (see grounding.ranking.standardise).
+    # Ask "The A or the B?" when the best object is ahead of the runner-up by less than this.
+    choice_gap: float = 0.1
+    # Say nothing fits (and offer the closest anyway) when the best object scores below this.
     nothing_fits_below: float = float("-inf")
     max_offers: int = MAX_OFFERS
 

@@ -30,7 +30,11 @@ def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker
         done = f"Here you are: I handed the {decision.item} to {to}."
         return f"{done} ({outcome.detail})" if outcome is not None and outcome.detail else done
     if action is Action.NOTHING_FITS:
-        return "I don't see anything on the table for that. What else can I get you?"
+        to = person(decision.target, speaker)
+        if request is not None and request.offers > 1:
+            return f"Nothing else here really fits. The next closest is the {decision.item}: shall I hand it to {to}?"
+        return (f"I don't see anything on the table that really fits that. The closest is the "
+                f"{decision.item}: shall I hand it to {to}?")
     if action is Action.GIVE_UP:
         return "Sorry, I've run out of ideas for that. What would you like instead?"
     if action is Action.CANCEL:

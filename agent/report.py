@@ -355,9 +355,9 @@ def plot_trade_off(table: list, chosen: float, out: Path) -> str:
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     ax.plot([t.question_rate for t in table], [t.first_offer_success for t in table], "o-",
             color=OURS, ms=3)
-    best = min(table, key=lambda t: abs(t.margin - chosen))
+    best = min(table, key=lambda t: abs(t.gap - chosen))
     ax.scatter([best.question_rate], [best.first_offer_success], s=80, color=PAPER, zorder=3,
-               label=f"calibrated margin {chosen:g}")
+               label=f"calibrated gap {chosen:g}")
     ax.set_xlabel("question rate (choice questions asked)")
     ax.set_ylabel("first-offer success")
     ax.legend(fontsize=8)
@@ -437,7 +437,7 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
         "Summary",
         f"Corpora: {names} ({len(results)} instructions). Ranker cross-validated MRR: "
         + ", ".join(f"{t} {v:.3f}" for t, v in model.cv_mrr.items())
-        + f". Policy: choice margin {model.policy.choice_margin:g}, nothing-fits floor "
+        + f". Policy: choice gap {model.policy.choice_gap:g}, nothing-fits floor "
           f"{model.policy.nothing_fits_below:.3f}, at most {model.policy.max_offers} offers. "
           "Note: the MRR below is in-sample on dev (the weights were fitted on it); "
           "unseen is held out."))
@@ -474,15 +474,16 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
     tick()
 
     dev_analyses = [a for a in analyses if (a.case.type or "") != "unseen"] or analyses
-    margins = [round(m, 3) for m in [i * 0.02 for i in range(31)]]
-    table = fitting.trade_off(dev_analyses, model.weights, margins)
+    gaps = [round(g, 3) for g in [i * 0.025 for i in range(41)]]
+    table = fitting.trade_off(dev_analyses, model.weights, gaps)
     report.sections.append(Section(
         "Clarification trade-off",
-        "Question rate vs first-offer success as the choice margin grows (0 to 0.6); "
+        "Question rate vs first-offer success as the choice gap grows (0 to 1 standardised "
+        "score units); "
         "a choice question counts as a success when the goal is one of the two offered.",
-        image=plot_trade_off(table, model.policy.choice_margin, out),
-        table=(["margin", "question rate", "first-offer success"],
-               [[f"{t.margin:g}", _f(t.question_rate), _f(t.first_offer_success)]
+        image=plot_trade_off(table, model.policy.choice_gap, out),
+        table=(["gap", "question rate", "first-offer success"],
+               [[f"{t.gap:g}", _f(t.question_rate), _f(t.first_offer_success)]
                 for t in table[::5]])))
     tick()
 

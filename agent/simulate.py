@@ -134,7 +134,7 @@ def run_episode(episode: Episode) -> EpisodeResult:
             elif not ok:
                 result.reason = f"hand-over failed: {turn.outcome.detail}"
             return result
-        if action not in {Action.PROPOSE, Action.ASK_CHOICE}:
+        if not (decision.proposes or action is Action.ASK_CHOICE):
             result.reason = action.value
             return result
         result.proposals += 1

@@ -40,31 +40,31 @@ class Query:
 @dataclass(frozen=True)
 class Ranking:
     items: tuple[str, ...]          # best first
-    scores: tuple[float, ...]       # the summed linear scores, aligned with items
+    # Per utterance, scores are standardised over the whole catalog (0 = the median catalog
+    # object, 1 = one standard deviation above it), then averaged over the utterances.
+    scores: tuple[float, ...]
     probabilities: tuple[float, ...]
-    reference: float = 0.0          # the median score over the whole catalog, for the same words
 
     @property
     def salience(self) -> float:
         """How far the best object stands out from a typical catalog object."""
-        return self.scores[0] - self.reference if self.items else float("-inf")
+        return self.scores[0] if self.items else float("-inf")
 
     @property
     def best(self) -> str | None:
         return self.items[0] if self.items else None
 
     @property
-    def margin(self) -> float:
-        """How much more likely the best object is than the runner-up."""
-        return self.probabilities[0] - self.probabilities[1] if len(self.items) > 1 else 1.0
+    def gap(self) -> float:
+        """How far the best object is ahead of the runner-up."""
+        return self.scores[0] - self.scores[1] if len(self.items) > 1 else float("inf")
 
     def rank_of(self, name: str) -> int | None:
         return self.items.index(name) + 1 if name in self.items else None
 
     def without(self, excluded: set[str]) -> "Ranking":
         keep = [i for i, name in enumerate(self.items) if name not in excluded]
-        return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]),
-                        self.reference)
+        return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]))
 
 
 def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:
@@ -104,30 +104,34 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
     ])
 
 
-def _ranking(names: list[str], scores: np.ndarray, reference: float = 0.0) -> Ranking:
+def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
     if not names:
-        return Ranking((), (), (), reference)
+        return Ranking((), (), ())
     order = np.argsort(-scores, kind="stable")
     sorted_scores = scores[order]
     exp = np.exp(sorted_scores - sorted_scores.max())
     return Ranking(tuple(names[i] for i in order), tuple(float(s) for s in sorted_scores),
-                   tuple(float(p) for p in exp / exp.sum()), reference)
+                   tuple(float(p) for p in exp / exp.sum()))
+
+
+def standardise(catalog_scores: np.ndarray) -> np.ndarray:
+    """Scores in units of the catalog's spread around its median object, so that utterances
+    contribute on one scale and "nothing fits" has a scene-independent yardstick."""
+    spread = float(catalog_scores.std()) or 1.0
+    return (catalog_scores - np.median(catalog_scores)) / spread
 
 
 def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
          excluded: frozenset[str] = frozenset()) -> Ranking:
-    """Eq. 4 with argmax: each object's score summed over every utterance of this request.
-
-    Scores are computed over the whole catalog, so the ranking also carries the catalog's
-    median score: a scene-independent yardstick for "nothing here fits"."""
+    """Eq. 4 with argmax: each object's score summed over every utterance of this request
+    (standardised per utterance over the whole catalog, and averaged: the order is the sum's)."""
     index = object_index()
     candidates = tuple(name for name in scene if name not in excluded)
     total = np.zeros(len(index.names))
     for query in queries:
-        total += evidence(query, index.names, index) @ weights
-    reference = float(np.median(total))
+        total += standardise(evidence(query, index.names, index) @ weights)
     rows = [index.position(name) for name in candidates]
-    return _ranking(list(candidates), total[rows], reference)
+    return _ranking(list(candidates), total[rows] / max(len(queries), 1))
 
 
 def named(words: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:

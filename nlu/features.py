@@ -16,6 +16,8 @@ def _flags(token: Token, users: frozenset[str], object_words: frozenset[str]) ->
         "light_verb": token.lemma_.lower() in LIGHT_VERBS,
         "linking_verb": token.lemma_.lower() in LINKING_VERBS,
         "negator": token.lower_ in NEGATORS,
+        # a first word set off by a comma: an interjection or an address ("Nope, ...")
+        "opener": token.i == 0 and len(token.doc) > 1 and token.doc[1].text == ",",
     }
 
 

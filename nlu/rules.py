@@ -16,7 +16,9 @@ NOUNS = {"NOUN", "PROPN"}
 PREDICATIVE = {"acomp", "attr", "oprd"}
 FEELING_POS = {"ADJ", "VERB", "ADV"}
 GIVING_VERBS = frozenset({"give", "bring", "pass", "hand", "take", "put", "send", "deliver", "get", "leave"})
-NOT_DESCRIPTIVE = frozenset({"else", "please", "now", "here", "there", "too", "again", "instead"})  # the small model tags some adjectives ("chilly") as adverbs
+# Words that judge or point rather than describe ("the wrong one", "the other one").
+NOT_DESCRIPTIVE = frozenset({"else", "please", "now", "here", "there", "too", "again", "instead",
+                             "wrong", "right", "other", "same", "correct"})  # the small model tags some adjectives ("chilly") as adverbs
 
 
 @dataclass(frozen=True)
@@ -155,7 +157,7 @@ def _transitive(doc: Doc, users: frozenset[str]) -> list[Token]:
     for token in doc:
         if token.dep_ in {"dobj", "pobj", "attr", "nsubjpass", "appos", "conj", "ROOT"} \
                 and token.pos_ in NOUNS and not is_person(token, users) \
-                and token.lower_ not in PLACEHOLDERS:
+                and token.lower_ not in PLACEHOLDERS and not _opener(token):
             if token.dep_ == "pobj" and token.head.lower_ not in {"for", "with", "of", "like"} \
                     and (token.head.head.pos_ != "VERB" or token.head.head.lemma_.lower() in GIVING_VERBS):
                 continue  # "give it to the kid", "on the table": recipients and places, not items
@@ -183,6 +185,13 @@ def _situation(doc: Doc, users: frozenset[str]) -> list[Token]:
     return found
 
 
+def _opener(token: Token) -> bool:
+    """A first word set off by a comma ("Nope, ...", "Robot, ..."): an interjection or an
+    address, whatever the small model tags it."""
+    doc = token.doc
+    return token.i == 0 and len(doc) > 1 and doc[1].text == ","
+
+
 def _placeholders(doc: Doc) -> list[Token]:
     """Vague: Predicate + something + indirect object + adjective/infinitive."""
     found = []
@@ -206,7 +215,8 @@ def label(doc: Doc, users: frozenset[str]) -> RuleLabels:
     ]
     structure, items = "none", set()
     for name, found in structures:
-        kept = {t.i for t in found if t.i not in negated}
+        kept = {t.i for t in found if t.i not in negated and not _opener(t)
+                and t.lower_ not in NOT_DESCRIPTIVE}
         if kept and structure == "none":
             structure = name
         items |= kept

@@ -10,7 +10,7 @@ from spacy.tokens import Doc, Token
 from grounding.targets import resolve_person
 from nlu import model as nlu_model
 from nlu.features import sentence_features
-from nlu.lexicon import LIGHT_VERBS
+from nlu.lexicon import LIGHT_VERBS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.rules import ITEM, TARGET, negated_tokens
 from nlu.understanding import ItemWords, Kind, RequestType, Understanding
@@ -35,7 +35,8 @@ def _unknown(text: str, reason: str) -> Understanding:
 
 
 def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> ItemWords:
-    indices = [i for i, tag in enumerate(tags) if tag == ITEM and doc[i].is_alpha]
+    indices = [i for i, tag in enumerate(tags) if tag == ITEM and doc[i].is_alpha
+               and doc[i].pos_ != "INTJ" and doc[i].lower_ not in PLACEHOLDERS]
     if not indices:
         return ItemWords()
     kept = sorted(sorted(indices, key=lambda i: -item_probability[i])[:MAX_ITEM_WORDS])
@@ -121,7 +122,8 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
             return _unknown(text, "I'm not sure what you mean")
         intent = "request"
     target = _target(doc, tags, users, speaker)
-    negated_words = tuple(doc[i].lemma_.lower() for i in sorted(negated))
+    negated_words = tuple(doc[i].lemma_.lower() for i in sorted(negated)
+                          if doc[i].lower_ not in PLACEHOLDERS)  # "not that" names nothing
 
     command = None
     if intent.startswith("command:"):
@@ -130,8 +132,8 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
         kind = INTENT_KINDS[intent]
     if kind is Kind.NO and (item or target or negated_words):
         kind = Kind.NO_INFO
-    if kind is Kind.YES and item:  # "the bottle please", "yes, the cup": it names a thing
-        kind = Kind.REQUEST
+    if kind is Kind.YES and set(item.words) & model.object_words:
+        kind = Kind.REQUEST  # "the bottle please", "yes, the cup": it names a thing
     if kind is Kind.REQUEST and not item and target is None:
         return _unknown(text, "I couldn't tell what you would like")
 

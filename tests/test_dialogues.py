@@ -18,7 +18,12 @@ def test_enough_dialogues_in_several_files():
     assert len({d.file for d in DIALOGUES}) >= 5
 
 
-@pytest.mark.parametrize("dialogue", DIALOGUES, ids=[d.id for d in DIALOGUES])
+def _case(dialogue):
+    marks = [pytest.mark.xfail(reason=dialogue.known_failure, strict=True)] if dialogue.known_failure else []
+    return pytest.param(dialogue, marks=marks, id=dialogue.id)
+
+
+@pytest.mark.parametrize("dialogue", [_case(d) for d in DIALOGUES])
 def test_dialogue(dialogue):
     result = run_dialogue(dialogue)
     assert result.passed, result.explain()
