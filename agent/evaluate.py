@@ -12,7 +12,7 @@ from rich.progress import Progress
 from agent.cases import EvalCase
 from grounding.embeddings import prefetch
 from grounding.object_index import object_index
-from grounding.ranking import BASELINE, Query, evidence, ruled_out
+from grounding.ranking import Query, baseline_scores, evidence, ruled_out
 from nlu import Understanding, understand
 from nlu.parse import parse
 
@@ -27,7 +27,7 @@ class Analysis:
     candidates: tuple[str, ...]      # the scene less what the sentence rules out
     features: np.ndarray             # evidence rows for the candidates
     catalog_features: np.ndarray     # evidence rows for every catalog object (the yardstick)
-    baseline_features: np.ndarray    # evidence of the bare sentence (for the baseline)
+    baseline: np.ndarray             # the MiniLM sentence baseline's scores over the scene
 
     @property
     def expected_mask(self) -> np.ndarray:
@@ -81,7 +81,7 @@ def analyse(cases: list[EvalCase], progress: Progress | None = None) -> list[Ana
         catalog = evidence(query, index.names, index)
         analyses.append(Analysis(case, u, candidates,
                                  catalog[[index.position(n) for n in candidates]], catalog,
-                                 evidence(Query(case.text), case.scene, index)))
+                                 baseline_scores(case.text, case.scene)))
         if progress:
             progress.advance(task)
     return analyses
@@ -96,7 +96,7 @@ def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
     scores = analysis.features @ weights
     order = [analysis.candidates[i] for i in np.argsort(-scores, kind="stable")]
     order += [n for n in case.scene if n not in order]  # ruled-out objects go last
-    baseline = analysis.baseline_features @ BASELINE
+    baseline = analysis.baseline
     baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
     gold = {_lemma(w) for w in case.item_words} | {w.lower() for w in case.item_words}
     extracted = {form for w in u.item.words[:MAX_KEYWORDS] for form in (w, _lemma(w))}

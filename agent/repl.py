@@ -13,6 +13,7 @@ import io
 import os
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 import unicodedata
 
 from rich.console import Console
@@ -152,11 +153,12 @@ def status_line(session) -> str:
 
 # -- the chat -------------------------------------------------------------------------------------
 class Chat:
-    def __init__(self, console: Console, manager, log, robot_kind: str):
+    def __init__(self, console: Console, manager, log, robot_kind: str, robot=None):
         self.console = console
         self.manager = manager
         self.log = log
         self.robot_kind = robot_kind
+        self.robot = robot  # the SimRobot to close at the end, if any
 
     @property
     def session(self):
@@ -304,31 +306,43 @@ def run_chat(args) -> int:
         pass
 
     started = time.perf_counter()
-    if console.is_terminal:
-        label = "loading... (language models" + ("" if getattr(args, "no_sim", False) else ", simulation") + ")"
-        with console.status(label, spinner="dots"):
-            manager, robot, kind, notices = _build(args, console, scene, users, speaker)
-    else:
-        manager, robot, kind, notices = _build(args, console, scene, users, speaker)
-    loaded_s = time.perf_counter() - started
-
-    from agent.session_log import SessionLog, sessions_dir
-    log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
-                     {"scene": list(scene), "users": list(users), "speaker": speaker,
-                      "robot": kind, "rendering": bool(robot and robot.rendering)})
-    manager.session.log = log
-    if robot is not None and robot.rendering:
-        robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
-
-    chat = Chat(console, manager, log, kind)
-    for notice in notices:
-        console.print(f"[yellow]{escape(notice)}[/yellow]")
+    # Models (and the simulator) load in the background while the person reads the scene and
+    # types; the first line waits for them only if it comes sooner.
+    loader = ThreadPoolExecutor(max_workers=1, thread_name_prefix="handover-load")
+    pending = loader.submit(_build, args, console, scene, users, speaker)
+    loader.shutdown(wait=False)
     console.print(scene_table(scene))
-    chat.note(users_line(users, speaker) + f" · robot: {'simulated Panda' if kind == 'sim' else 'text only'}"
-              f" · ready in {loaded_s:.1f} s")
     other = f" for {users[-1]}" if len(users) > 1 else ""
-    chat.say(f"Hello {speaker}! Tell me what you need, e.g. \"I am thirsty\" or \"something to "
-             f"read{other}\", and answer my questions with yes or no. /help for commands.")
+    greeting = (f'Hello {speaker}! Tell me what you need, e.g. "I am thirsty" or "something to '
+                f'read{other}", and answer my questions with yes or no. /help for commands.')
+    console.print(f"[bold cyan]robot:[/] {escape(greeting)}")
+    chat: Chat | None = None
+
+    def ready() -> Chat:
+        nonlocal chat
+        if chat is not None:
+            return chat
+        if console.is_terminal and not pending.done():
+            label = "loading... (language models" + ("" if getattr(args, "no_sim", False) else ", simulation") + ")"
+            with console.status(label, spinner="dots"):
+                manager, robot, kind, notices = pending.result()
+        else:
+            manager, robot, kind, notices = pending.result()
+        loaded_s = time.perf_counter() - started
+        from agent.session_log import SessionLog, sessions_dir
+        log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
+                         {"scene": list(scene), "users": list(users), "speaker": speaker,
+                          "robot": kind, "rendering": bool(robot and robot.rendering)})
+        manager.session.log = log
+        if robot is not None and robot.rendering:
+            robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
+        chat = Chat(console, manager, log, kind, robot)
+        for notice in notices:
+            console.print(f"[yellow]{escape(notice)}[/yellow]")
+        chat.note(users_line(users, speaker) + f" · robot: {'simulated Panda' if kind == 'sim' else 'text only'}"
+                  f" · ready in {loaded_s:.1f} s")
+        return chat
+
     try:
         while True:
             try:
@@ -346,19 +360,20 @@ def run_chat(args) -> int:
             stripped = line.strip()
             try:
                 if stripped.startswith("/"):
-                    if not chat.command(stripped):
+                    if not ready().command(stripped):
                         break
                     continue
-                chat.utterance(line)
+                ready().utterance(line)
             except KeyboardInterrupt:
                 console.print()
                 break
             except Exception as exc:  # noqa: BLE001 - e.g. a console that cannot show a reply
-                chat.failed(line, exc)
+                ready().failed(line, exc)
     finally:
-        chat.goodbye()
-        log.close()
-        if robot is not None:
-            robot.close()
+        done = ready()
+        done.goodbye()
+        done.log.close()
+        if done.robot is not None:
+            done.robot.close()
         console.file.flush()
     return 0

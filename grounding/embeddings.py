@@ -4,6 +4,8 @@ Both come from installed packages; nothing is fetched at run time.
 """
 from __future__ import annotations
 
+import atexit
+import io
 import os
 import sys
 from collections import OrderedDict
@@ -12,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from grounding.store import cache_dir
+from grounding.store import cache_dir, write_atomic
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("TRANSFORMERS_OFFLINE", "1")
@@ -81,6 +83,51 @@ def encode_batch(texts: list[str]) -> np.ndarray:
 
 _CACHE: OrderedDict[str, np.ndarray] = OrderedDict()
 CACHE_SIZE = 8192
+WORD_TABLE_FILE = "minilm-words.npz"
+WORD_TABLE_SIZE = 50_000
+
+
+class _WordTable:
+    """MiniLM embeddings of single words, kept on disk between runs: item words repeat across
+    requests far more than sentences do. Saved at exit; a lost or corrupt file is just empty."""
+
+    def __init__(self):
+        self.vectors: dict[str, np.ndarray] | None = None
+        self.dirty = False
+
+    def _load(self) -> dict[str, np.ndarray]:
+        if self.vectors is None:
+            self.vectors = {}
+            try:
+                with np.load(cache_dir() / WORD_TABLE_FILE) as data:
+                    self.vectors = dict(zip(data["words"].tolist(), data["vectors"]))
+            except Exception:  # missing or unreadable: start afresh
+                pass
+            atexit.register(self.save)
+        return self.vectors
+
+    def get(self, word: str) -> np.ndarray | None:
+        return self._load().get(word)
+
+    def put(self, word: str, vector: np.ndarray) -> None:
+        table = self._load()
+        if len(table) < WORD_TABLE_SIZE:
+            table[word], self.dirty = vector, True
+
+    def save(self) -> None:
+        if not self.dirty or not self.vectors:
+            return
+        buffer = io.BytesIO()
+        np.savez(buffer, words=np.array(list(self.vectors)), vectors=np.stack(list(self.vectors.values())))
+        write_atomic(cache_dir() / WORD_TABLE_FILE, buffer.getvalue())
+        self.dirty = False
+
+
+WORDS = _WordTable()
+
+
+def _is_word(text: str) -> bool:
+    return text.isalpha() and len(text) < 40
 
 
 def encode(texts: list[str]) -> np.ndarray:
@@ -90,10 +137,14 @@ def encode(texts: list[str]) -> np.ndarray:
         if text in _CACHE:
             _CACHE.move_to_end(text)  # least recently used goes first
             found[text] = _CACHE[text]
+        elif _is_word(text) and (vector := WORDS.get(text)) is not None:
+            found[text] = vector
     missing = [t for t in dict.fromkeys(texts) if t not in found]
     if missing:
         for text, vector in zip(missing, encode_batch(missing)):
             found[text] = _CACHE[text] = vector
+            if _is_word(text):
+                WORDS.put(text, vector)
         while len(_CACHE) > CACHE_SIZE:
             _CACHE.popitem(last=False)
     return np.stack([found[t] for t in texts]) if texts else np.zeros((0, 384), np.float32)
@@ -101,6 +152,7 @@ def encode(texts: list[str]) -> np.ndarray:
 
 def prefetch(texts: list[str], batch: int = 256) -> None:
     """Embed many texts in large batches ahead of use (evaluation runs), filling the cache."""
-    missing = [t for t in dict.fromkeys(texts) if t not in _CACHE]
+    missing = [t for t in dict.fromkeys(texts)
+               if t not in _CACHE and not (_is_word(t) and WORDS.get(t) is not None)]
     for start in range(0, len(missing), batch):
         encode(missing[start:start + batch])

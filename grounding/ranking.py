@@ -26,7 +26,6 @@ FEATURES = (
     "glove_label",           # the same with GloVe word vectors
     "lexical",               # an item word is a word of the name or an alias ("mug")
 )
-BASELINE = np.array([1.0 if f == "sentence_name" else 0.0 for f in FEATURES])
 
 
 @dataclass(frozen=True)
@@ -68,13 +67,22 @@ class Ranking:
 
 
 def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:
-    """For each text (row of similarities) and scene object, the best of that object's entries."""
-    out = np.full((similarities.shape[0], len(rows)), -1.0, dtype=np.float32)
-    for j, obj in enumerate(rows):
-        mask = owner == obj
-        if mask.any():
-            out[:, j] = similarities[:, mask].max(axis=1)
-    return out
+    """For each text (row of similarities) and scene object, the best of that object's entries.
+    Entries are stored grouped by owner, in catalog order, so one reduceat does it."""
+    starts = np.searchsorted(owner, np.arange(owner.max() + 1))
+    return np.maximum.reduceat(similarities, starts, axis=1)[:, rows]
+
+
+_GLOVE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _glove_labels(index: ObjectIndex) -> tuple[np.ndarray, np.ndarray]:
+    """The GloVe vectors of every name and alias as one matrix, with their owners."""
+    if id(index) not in _GLOVE:
+        vectors = [v for labels in index.glove_labels for v in labels]
+        owners = [i for i, labels in enumerate(index.glove_labels) for _ in labels]
+        _GLOVE[id(index)] = (np.array(vectors, dtype=np.float32), np.array(owners))
+    return _GLOVE[id(index)]
 
 
 def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = None) -> np.ndarray:
@@ -89,13 +97,14 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
     labels = _best_by_owner(vectors @ index.label_vectors.T, index.label_owner, rows)
     knowledge = _best_by_owner(vectors @ index.knowledge_vectors.T, index.knowledge_owner, rows)
     word_rows = slice(2, None) if words else slice(1, 2)
-    glove = np.zeros(len(rows), dtype=np.float32)
-    lexical = np.zeros(len(rows), dtype=np.float32)
     word_vectors = [v for v in (word_vector([w]) for w in words) if v is not None]
-    for j, obj in enumerate(rows):
-        candidates = [float(w @ g) for w in word_vectors for g in index.glove_labels[obj]]
-        glove[j] = max(candidates, default=0.0)
-        lexical[j] = float(any(w in index.label_words[obj] for w in words))
+    if word_vectors:
+        matrix, owner = _glove_labels(index)
+        glove = _best_by_owner(np.array(word_vectors) @ matrix.T, owner, rows).max(axis=0)
+    else:
+        glove = np.zeros(len(rows), dtype=np.float32)
+    wanted = set(words)
+    lexical = np.array([float(bool(index.label_words[obj] & wanted)) for obj in rows], dtype=np.float32)
     return np.column_stack([
         names[0], descriptions[0], knowledge[0],
         labels[1], descriptions[1], knowledge[1],
@@ -112,6 +121,13 @@ def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
     exp = np.exp(sorted_scores - sorted_scores.max())
     return Ranking(tuple(names[i] for i in order), tuple(float(s) for s in sorted_scores),
                    tuple(float(p) for p in exp / exp.sum()))
+
+
+def baseline_scores(sentence: str, scene: tuple[str, ...]) -> np.ndarray:
+    """The whole-sentence MiniLM baseline: the sentence against "a <name>", nothing else."""
+    index = object_index()
+    rows = [index.position(name) for name in scene]
+    return index.name_vectors[rows] @ encode([sentence])[0]
 
 
 def standardise(catalog_scores: np.ndarray) -> np.ndarray:

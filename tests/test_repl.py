@@ -133,9 +133,8 @@ def test_chat_with_the_simulation_on(tmp_path):
                           env=_env(tmp_path), encoding="utf-8", timeout=90, dimensions=(50, 160))
     try:
         child.expect("you> ", timeout=LOAD_S + 60)
-        startup = child.before
-        assert "simulated Panda" in startup
-        child.sendline("Furong is thirsty")
+        child.sendline("Furong is thirsty")   # waits, if need be, for the models and the simulator
+        child.expect("robot: simulated Panda", timeout=LOAD_S + 60)
         child.expect(r"Do you mean the bottle, for Furong\?")
         child.expect("you> ")
         child.sendline("yes")
