@@ -135,6 +135,7 @@ def test_chat_with_the_simulation_on(tmp_path):
         child.expect("you> ", timeout=LOAD_S + 60)
         child.sendline("Furong is thirsty")   # waits, if need be, for the models and the simulator
         child.expect("robot: simulated Panda", timeout=LOAD_S + 60)
+        startup = child.before
         child.expect(r"Do you mean the bottle, for Furong\?")
         child.expect("you> ")
         child.sendline("yes")
