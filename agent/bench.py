@@ -32,6 +32,7 @@ import time
 from collections import Counter
 from pathlib import Path
 
+from grounding.embeddings import forget_sentences
 from grounding.store import CORPORA_DIR, PROJECT_DIR
 
 TARGETS = {"warm_turn_p95_ms": 25.0, "cold_start_s": 8.0, "eval_instructions_per_s": 200.0}
@@ -144,6 +145,7 @@ def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
         new_manager(case.scene, case.users, case.speaker).turn(case.text)
     p50s, p95s, means = [], [], []
     for _ in range(repeats):
+        forget_sentences()  # each repeat meets its sentences as new input
         times = []
         for case in chosen:
             manager = new_manager(case.scene, case.users, case.speaker)
@@ -166,6 +168,7 @@ def eval_throughput(repeats: int) -> dict:
     weights = ranker().weights
     rates = []
     for _ in range(repeats):
+        forget_sentences()
         t0 = time.perf_counter()
         results = [evaluate.score(a, weights) for a in evaluate.analyse(cases)]
         rates.append(len(results) / (time.perf_counter() - t0))
@@ -184,6 +187,7 @@ def episode_throughput(repeats: int) -> dict:
         who = "agent/report.py simulated user"
     rates = []
     for _ in range(repeats):
+        forget_sentences()
         t0 = time.perf_counter()
         for episode in episodes:
             run_episode(episode)

@@ -150,6 +150,11 @@ def encode(texts: list[str]) -> np.ndarray:
     return np.stack([found[t] for t in texts]) if texts else np.zeros((0, 384), np.float32)
 
 
+def forget_sentences() -> None:
+    """Empty the in-memory cache (benchmarks: every repeat meets its sentences afresh)."""
+    _CACHE.clear()
+
+
 def prefetch(texts: list[str], batch: int = 256) -> None:
     """Embed many texts in large batches ahead of use (evaluation runs), filling the cache."""
     missing = [t for t in dict.fromkeys(texts)
