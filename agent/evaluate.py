@@ -99,7 +99,8 @@ def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
     baseline = analysis.baseline
     baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
     gold = {_lemma(w) for w in case.item_words} | {w.lower() for w in case.item_words}
-    extracted = {form for w in u.item.words[:MAX_KEYWORDS] for form in (w, _lemma(w))}
+    keywords = u.item.words[:MAX_KEYWORDS]
+    extracted = set(keywords) | set(u.item.lemmas[:MAX_KEYWORDS]) | {_lemma(w) for w in keywords}
     item_ok = bool(gold & extracted) if case.item_words else True
     place_ok = (u.target or case.speaker) == (case.target or case.speaker)
     return CaseResult(analysis, tuple(order), reciprocal_rank(order, case.expected),

@@ -50,6 +50,7 @@ def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> Ite
     span = [t for t in doc[start:end] if t.pos_ not in {"DET", "PUNCT"}]
     return ItemWords(
         words=tuple(_keyword(t) for t in tokens),
+        lemmas=tuple(t.lemma_.lower() for t in tokens),
         phrase=" ".join(t.text for t in span).lower(),
         head=head.lemma_.lower() if head is not None else None,
         verb=verb.lemma_.lower() if verb is not None else None,

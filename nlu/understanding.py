@@ -25,7 +25,8 @@ class RequestType(str, Enum):
 @dataclass(frozen=True)
 class ItemWords:
     """The words that carry the wanted item, with the context grounding needs."""
-    words: tuple[str, ...] = ()    # lower-case lemmas, in sentence order ("feed", "monkey")
+    words: tuple[str, ...] = ()    # lower-case keywords, in sentence order ("feed", "monkey")
+    lemmas: tuple[str, ...] = ()   # their lemmas in context ("parched" -> "parch")
     phrase: str = ""               # the phrase they sit in ("feed my monkey")
     head: str | None = None        # the phrase's head noun or adjective ("monkey")
     verb: str | None = None        # the verb governing it ("feed")
