@@ -22,8 +22,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from agent.cases import InputError, check_people, check_scene, json_lines
+from grounding.store import CORPORA_DIR
 
-DEFAULT_CORPORA = ("corpora/dev/dev.jsonl", "corpora/dev/unseen.jsonl")
+DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
 TYPES = ("clear", "vague", "feeling", "unseen")
 # li2021 Sec. 4: MRR (Eq. 6-7) and slot accuracy (Eq. 5) per instruction type.
 PAPER_MRR = {"clear": 0.776, "vague": 0.572, "feeling": 0.567, "all": 0.617, "unseen": 0.483}
@@ -544,8 +545,9 @@ def register(subparsers) -> None:
     p.add_argument("--corpus", action="append", metavar="PATH",
                    help="JSONL corpus (repeatable; default corpora/dev/dev.jsonl and "
                         "corpora/dev/unseen.jsonl)")
-    p.add_argument("--episodes", metavar="PATH",
-                   help="episodes JSONL to simulate (or `handover simulate --out` results)")
+    p.add_argument("--episodes", metavar="PATH", default=str(CORPORA_DIR / "episodes" / "dev.jsonl"),
+                   help="episodes JSONL to simulate, or `handover simulate --out` results "
+                        "(default corpora/episodes/dev.jsonl)")
     p.add_argument("--sessions", metavar="DIR", help="chat session logs to include")
     p.add_argument("--out", required=True, metavar="DIR", help="where index.html, report.md go")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
