@@ -2,12 +2,11 @@
 
 Figures (each over N repeated runs; the median run is quoted):
   cold start     spawn `handover chat --no-sim --items ...` with a pipe; seconds until the greeting
-                 and until the first reply (fallback without agent/repl.py: a subprocess that
-                 builds new_manager and answers one turn)
+                 and until the first reply
   warm turn      DialogueManager.turn (understand + rank + decide, TextOnly) over dev sentences,
                  p50 / p95 in ms
   eval           analyse + score over the dev set, instructions/s
-  episodes       simulated episodes/s (agent/simulate.py's user, or agent/report.py's)
+  episodes       simulated episodes/s (agent/simulate.py's user)
   handover       simulated Panda wall time per handover (median of seeded runs)
   render         seconds per camera frame (n/a without a Vulkan device)
   memory         peak RSS (ru_maxrss) of this process and of the cold-start children
@@ -62,23 +61,10 @@ def _handover_cmd() -> list[str]:
     return [found] if found else [sys.executable, "-m", "agent.cli"]
 
 
-_FALLBACK = (
-    "import sys, time\n"
-    "from agent.manager import new_manager\n"
-    "m = new_manager(tuple(sys.argv[1].split(',')), ('host', 'Furong'), 'host')\n"
-    "print('ready', flush=True)\n"
-    "print('robot: ' + m.turn('I am thirsty').reply, flush=True)\n")
-
-
 def cold_start_once(env: dict) -> dict:
     """Seconds from spawn to the greeting and to the first reply line on the pipe."""
-    try:
-        import agent.repl  # noqa: F401 - does `handover chat` exist yet?
-        argv = _handover_cmd() + ["chat", "--no-sim", "--items", COLD_ITEMS]
-        how = "handover chat --no-sim (pipe)"
-    except ImportError:
-        argv = [sys.executable, "-c", _FALLBACK, COLD_ITEMS]
-        how = "subprocess: new_manager + one turn (agent/repl.py not importable)"
+    argv = _handover_cmd() + ["chat", "--no-sim", "--items", COLD_ITEMS]
+    how = "handover chat --no-sim (pipe)"
     started = time.perf_counter()
     proc = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                             stderr=subprocess.DEVNULL, env=env, cwd=PROJECT_DIR)
@@ -177,14 +163,9 @@ def eval_throughput(repeats: int) -> dict:
 
 
 def episode_throughput(repeats: int) -> dict:
-    try:
-        from agent.simulate import read_episodes, run_episode
-        episodes = read_episodes(EPISODES)
-        who = "agent/simulate.py"
-    except (ImportError, AttributeError):
-        from agent.report import read_episodes as read, simulate_episode as run_episode
-        episodes = read(EPISODES)[0]
-        who = "agent/report.py simulated user"
+    from agent.simulate import read_episodes, run_episode
+    episodes = read_episodes(EPISODES)
+    who = "agent/simulate.py"
     rates = []
     for _ in range(repeats):
         forget_sentences()

@@ -47,7 +47,8 @@ def _train(args) -> int:
     console = Console()
     console.print(f"CRF: c1={nlu.c1} c2={nlu.c2} (cross-validated token F1 {nlu.cv_f1:.3f})")
     console.print("ranker weights: " + ", ".join(f"{w:+.2f}" for w in ranker.weights))
-    console.print(f"policy: {ranker.policy}")
+    console.print(f"policy: {ranker.policy}; with every acceptable object removed, "
+                  f"{ranker.nothing_fits_caught:.0%} of dev requests get 'nothing really fits'")
     console.print("cross-validated MRR: " + ", ".join(f"{t} {v:.3f}" for t, v in ranker.cv_mrr.items()))
     return 0
 

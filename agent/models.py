@@ -33,6 +33,7 @@ class RankerModel:
     weights: np.ndarray
     policy: Policy
     cv_mrr: dict[str, float]
+    nothing_fits_caught: float  # share of dev requests, all acceptable objects removed, caught
 
 
 def _fingerprint() -> str:
@@ -56,13 +57,15 @@ def build_ranker(progress: Progress | None = None) -> RankerModel:
     for analysis, rr in zip(analyses, rrs):
         by_type.setdefault(analysis.case.type or "untyped", []).append(rr)
     cv = {t: sum(v) / len(v) for t, v in by_type.items()}
-    return RankerModel(weights, policy, cv)
+    caught = fitting.floor_detection(analyses, weights, policy.nothing_fits_below)
+    return RankerModel(weights, policy, cv, caught)
 
 
 def _save(model: RankerModel, fingerprint: str) -> None:
     record = {"fingerprint": fingerprint, "features": list(FEATURES),
               "weights": [float(w) for w in model.weights],
-              "policy": model.policy.__dict__, "cross_validated_mrr": model.cv_mrr}
+              "policy": model.policy.__dict__, "cross_validated_mrr": model.cv_mrr,
+              "nothing_fits_caught": model.nothing_fits_caught}
     write_atomic(ranker_path(), json.dumps(record, indent=2).encode())
 
 
@@ -72,7 +75,7 @@ def _read(fingerprint: str) -> RankerModel | None:
         if record["fingerprint"] != fingerprint or record["features"] != list(FEATURES):
             return None
         return RankerModel(np.array(record["weights"]), Policy(**record["policy"]),
-                           record["cross_validated_mrr"])
+                           record["cross_validated_mrr"], record["nothing_fits_caught"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
 

@@ -21,7 +21,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from agent.cases import InputError, check_people, check_scene, json_lines
+from agent.cases import InputError, json_lines
 from grounding.store import CORPORA_DIR
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
@@ -29,114 +29,27 @@ TYPES = ("clear", "vague", "feeling", "unseen")
 # li2021 Sec. 4: MRR (Eq. 6-7) and slot accuracy (Eq. 5) per instruction type.
 PAPER_MRR = {"clear": 0.776, "vague": 0.572, "feeling": 0.567, "all": 0.617, "unseen": 0.483}
 PAPER_SLOT = {"clear": 0.710, "vague": 0.656, "feeling": 0.711}
-MAX_EPISODE_TURNS = 12
 RR_LEVELS = (1.0, 1 / 2, 1 / 3, 1 / 4)   # then "1/5 or less" and 0 (never found)
 OURS, BASE, PAPER = "#c0392b", "#7f8c8d", "#2c3e50"
 
 
-# ---- the simulated user (used when agent/simulate.py is not importable) -------------------
+# ---- episodes -----------------------------------------------------------------------------
 
-@dataclass(frozen=True)
-class Episode:
-    id: str
-    scene: tuple[str, ...]
-    users: tuple[str, ...]
-    speaker: str
-    opening: str
-    goal: str
-    target: str
-    hints: tuple[str, ...] = ()
+def read_episodes(path: Path) -> tuple[list, list[dict]]:
+    """Episodes to simulate, or (if the file is `handover simulate --out` output) its records."""
+    from agent import simulate
 
-
-def read_episodes(path: Path) -> tuple[list[Episode], list[dict]]:
-    """Episodes to simulate, or (if the file is `handover simulate` output) its result records."""
-    from grounding.catalog import load_catalog
-    catalog = load_catalog()
-    episodes, results = [], []
-    for number, record in json_lines(path):
-        where = f"{path}:{number}"
-        if "success" in record and "opening" not in record:   # a `handover simulate --out` file
-            if not isinstance(record.get("proposals"), int) or \
-                    not isinstance(record.get("turns"), (int, list)):
-                raise InputError(f"{where}: a result record needs integer 'proposals' and "
-                                 "'turns' (a count or the list of turns)")
-            results.append({**record, "turns": _turn_count(record["turns"])})
-            continue
-        missing = [f for f in ("id", "scene", "opening", "goal") if f not in record]
-        if missing:
-            raise InputError(f"{where}: missing field(s) {', '.join(missing)}")
-        scene = record["scene"]
-        if not isinstance(scene, list) or not all(isinstance(s, str) for s in scene):
-            raise InputError(f"{where}: 'scene' must be a list of strings")
-        check_scene(tuple(scene), where)
-        if record["goal"] not in scene:
-            raise InputError(f"{where}: goal {record['goal']!r} is not in the scene")
-        users = tuple(record.get("users", catalog.users))
-        speaker = record.get("speaker", catalog.speaker)
-        check_people(users, speaker, where)
-        target = record.get("target", speaker)
-        if target not in users:
-            raise InputError(f"{where}: target {target!r} is not one of the users {list(users)}")
-        hints = record.get("hints", [])
-        if not isinstance(hints, list) or not all(isinstance(h, str) for h in hints):
-            raise InputError(f"{where}: 'hints' must be a list of strings")
-        if not isinstance(record["opening"], str):
-            raise InputError(f"{where}: 'opening' must be a string")
-        episodes.append(Episode(str(record["id"]), tuple(scene), users, speaker, record["opening"],
-                                record["goal"], target, tuple(hints)))
-    if episodes and results:
-        raise InputError(f"{path}: mixes episodes and simulation results")
-    return episodes, results
-
-
-def simulate_episode(episode: Episode) -> dict:
-    """A small simulated user: accepts the goal, picks it in a choice, else gives the next hint
-    (then plain "no"). Same record as `handover simulate`: id, success, proposals, questions, turns."""
-    from agent.decision import Action
-    from agent.manager import new_manager
-
-    manager = new_manager(episode.scene, episode.users, episode.speaker)
-    hints = list(episode.hints)
-    proposals = questions = turns = 0
-    success = False
-    text = episode.opening
-    while turns < MAX_EPISODE_TURNS:
-        turn = manager.turn(text)
-        turns += 1
-        decision = turn.decision
-        if decision.action is Action.PROPOSE:
-            proposals += 1
-            if decision.item == episode.goal and decision.target == episode.target:
-                text = "yes"
-            elif decision.item == episode.goal:
-                text = f"not for me, for {episode.target}" if episode.target != episode.speaker \
-                    else "no, for me"
-            else:
-                text = hints.pop(0) if hints else "no"
-        elif decision.action is Action.ASK_CHOICE:
-            questions += 1
-            text = f"the {episode.goal}" if episode.goal in decision.items else (
-                hints.pop(0) if hints else "neither")
-        elif decision.action is Action.HAND_OVER:
-            success = decision.item == episode.goal and decision.target == episode.target
-            break
-        elif decision.action in {Action.GIVE_UP, Action.NOTHING_FITS, Action.CANCEL}:
-            break
-        else:   # not understood / nothing pending / unsupported: try the next hint or stop
-            if not hints:
-                break
-            text = hints.pop(0)
-    return {"id": episode.id, "success": success, "proposals": proposals, "questions": questions,
-            "turns": turns}
-
-
-def _colleague_simulator():
-    """agent/simulate.py's (read_episodes, run_episode) when it is importable, else None."""
-    try:
-        from agent import simulate
-        return simulate.read_episodes, simulate.run_episode
-    except (ImportError, AttributeError):
-        return None
+    records = json_lines(path)
+    if not all("success" in r and "opening" not in r for _, r in records):
+        return simulate.read_episodes(path), []
+    results = []
+    for number, record in records:
+        if not isinstance(record.get("proposals"), int) or \
+                not isinstance(record.get("turns"), (int, list)):
+            raise InputError(f"{path}:{number}: a result record needs integer 'proposals' and "
+                             "'turns' (a count or the list of turns)")
+        results.append({**record, "turns": _turn_count(record["turns"])})
+    return [], results
 
 
 def _turn_count(value) -> int:
@@ -144,15 +57,13 @@ def _turn_count(value) -> int:
 
 
 def _simulate_all(episodes: list, progress) -> list[dict]:
-    colleague = _colleague_simulator()
+    from agent.simulate import run_episode
+
     task = progress.add_task("simulating episodes", total=len(episodes)) if progress else None
     out = []
     for episode in episodes:
-        if colleague is not None and not isinstance(episode, Episode):
-            record = colleague[1](episode).record()
-            out.append({**record, "turns": _turn_count(record["turns"])})
-        else:
-            out.append(simulate_episode(episode))
+        record = run_episode(episode).record()
+        out.append({**record, "turns": _turn_count(record["turns"])})
         if progress:
             progress.advance(task)
     return out
@@ -400,8 +311,6 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
             raise InputError(f"{path}: no such file")
     loaded = [(Path(p), eval_cases(Path(p))) for p in corpora]   # all errors before any work
     episode_list, episode_results = read_episodes(episodes) if episodes else ([], [])
-    if episode_list and _colleague_simulator() is not None:   # the shared simulated user
-        episode_list = _colleague_simulator()[0](episodes)
     session_data = _session_rrs(sessions) if sessions else None
     try:
         out.mkdir(parents=True, exist_ok=True)
@@ -421,8 +330,7 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
 
     if episode_list:
         episode_results = _simulate_all(episode_list, progress)
-        who = "agent/simulate.py's" if _colleague_simulator() else "the report's own"
-        source = f"simulated with the real dialogue manager and {who} simulated user"
+        source = "simulated with the real dialogue manager and `handover simulate`'s simulated user"
     elif episode_results:
         source = f"results read from {episodes}"
 

@@ -58,9 +58,6 @@ class Ranking:
         """How far the best object is ahead of the runner-up."""
         return self.scores[0] - self.scores[1] if len(self.items) > 1 else float("inf")
 
-    def rank_of(self, name: str) -> int | None:
-        return self.items.index(name) + 1 if name in self.items else None
-
     def without(self, excluded: set[str]) -> "Ranking":
         keep = [i for i, name in enumerate(self.items) if name not in excluded]
         return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]))

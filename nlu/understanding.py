@@ -46,6 +46,3 @@ class Understanding:
     command: str | None = None     # for Kind.COMMAND: grasp, go_home, open_gripper, ...
     confidence: float = 1.0
     reason: str = ""               # for Kind.UNKNOWN: why, in plain words
-
-    def target_or(self, speaker: str) -> str:
-        return self.target or speaker

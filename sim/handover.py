@@ -28,7 +28,8 @@ FINGER_OPEN = 0.04
 STEP_BUDGET = 9000               # per handover (36 s of simulated time)
 PRE_GRASP = 0.10                 # approach distance
 LIFT = 0.10
-VEL_LIMIT, ACC_LIMIT = 1.6, 2.5  # rad/s, rad/s^2 for time parameterisation
+VEL_LIMIT, ACC_LIMIT = 1.6, 2.5
+HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")  # rad/s, rad/s^2 for time parameterisation
 
 
 class UnknownName(KeyError):
@@ -420,8 +421,7 @@ class HandoverSimulator:
             l, w, h = target.extents
             obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
             rel = (lift.inv() * obj_pose)
-            self.planner.update_attached_box([max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)],
-                                             _mp(rel))
+            self._attach_held([max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)], rel)
             attached = True
             user = self.table.user(to)
             placed = False
@@ -497,6 +497,18 @@ class HandoverSimulator:
                               sim_s=(self.table.steps - steps0) * TIMESTEP,
                               wall_s=time.perf_counter() - t0, perception=self.perception,
                               reason=reason, grasp=grasp_kind, snapshots=tuple(snaps))
+
+    def _attach_held(self, size, rel: sapien.Pose) -> None:
+        """Attach the held object's box to the TCP; it may touch the hand and the fingers.
+
+        (mplib's auto touch_links only allows the links that collide at attach time, so a
+        box turned against the finger axis, e.g. a round object closed on at any yaw, made
+        every IK at the palm fail with a finger-box "collision".)
+        """
+        from mplib.collision_detection import fcl
+        self.planner.planning_world.attach_object(
+            "held", fcl.Box(np.asarray(size, dtype=float)), self.planner.robot.get_name(),
+            self.planner.move_group_link_id, _mp(rel), list(HELD_TOUCH_LINKS))
 
     def _detach_all(self) -> None:
         world = self.planner.planning_world
