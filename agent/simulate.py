@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from agent.cases import InputError, _strings, check_people, check_scene, json_lines
-from agent.decision import Action
+from agent.decision import Action, Decision
 
 MAX_PROPOSALS = 6
 MAX_TURNS = 20          # a safety net: an episode that neither succeeds nor fails stops here
@@ -134,16 +134,23 @@ def run_episode(episode: Episode) -> EpisodeResult:
             elif not ok:
                 result.reason = f"hand-over failed: {turn.outcome.detail}"
             return result
-        if not (decision.proposes or action is Action.ASK_CHOICE):
+        pending = manager.session.request.offered if manager.session.request else ()
+        if action is Action.NOT_UNDERSTOOD and pending:
+            # the agent asks its open question again: answer it again, as a person would
+            decision = Decision(Action.PROPOSE if len(pending) == 1 else Action.ASK_CHOICE,
+                                pending, manager.session.request.target)
+            action = decision.action
+        elif not (decision.proposes or action is Action.ASK_CHOICE):
             result.reason = action.value
             return result
-        result.proposals += 1
+        else:
+            result.proposals += 1
+            result.questions += action is Action.ASK_CHOICE
         if result.proposals > MAX_PROPOSALS:
             result.proposals = MAX_PROPOSALS
             result.reason = f"more than {MAX_PROPOSALS} proposals"
             return result
         if action is Action.ASK_CHOICE:
-            result.questions += 1
             if episode.goal in decision.items:
                 text = f"the {episode.goal}"
                 if decision.target != episode.target:

@@ -354,14 +354,19 @@ class HandoverSimulator:
         if grasp.kind == "side" and max(l, w) / h < 0.3:
             r = max(l, w) / 2
             bottom = pz + (0.003 if h < inner else PALM_RIM + 0.004)
-            for k in range(4):
-                d = user.angle + k * math.pi / 2
-                u = np.array([math.cos(d), math.sin(d), 0.0])     # object axis (TCP x)
-                y = np.cross(down, u)
-                rot = np.stack([u, y, down], axis=1)
-                centre_off = grasp.tcp_height - h / 2            # object centre = TCP + u*off
-                p = np.array([px, py, bottom + r]) - u * centre_off
-                out.append((sapien.Pose(p, _rot_to_quat(rot)), down))
+            for lift in (0.0, 0.012):
+                for k in range(4):
+                    d = user.angle + k * math.pi / 2
+                    u = np.array([math.cos(d), math.sin(d), 0.0])     # object axis (TCP x)
+                    y = np.cross(down, u)
+                    rot = np.stack([u, y, down], axis=1)
+                    if rel is not None:     # object centre = TCP + rot @ rel.p (either wrist roll)
+                        shift = rot @ np.array(rel.p, dtype=float)
+                    else:
+                        shift = u * (grasp.tcp_height - h / 2)
+                    p = np.array([px, py, bottom + r + lift]) - shift
+                    p[2] = bottom + r + lift - shift[2]
+                    out.append((sapien.Pose(p, _rot_to_quat(rot)), down))
             return out
         fits = max(l, w) < inner
         bottom = pz + (0.003 if fits else PALM_RIM + 0.006)
