@@ -108,7 +108,6 @@ def _f1(crf: sklearn_crfsuite.CRF, x: list, y: list) -> float:
 def train(progress: Progress | None = None, train_dir: Path = TRAIN_DIR) -> NluModel:
     """Labels the corpus with the rules, picks c1/c2 by cross-validation, fits everything."""
     sentences = load_training(train_dir)
-    users = frozenset(u.lower() for u in load_catalog().users)
     words = object_words()
     own_progress = progress is None
     progress = progress or Progress(transient=True)
@@ -118,8 +117,9 @@ def train(progress: Progress | None = None, train_dir: Path = TRAIN_DIR) -> NluM
         for start in range(0, len(sentences), 256):
             docs += parse_many([s.text for s in sentences[start:start + 256]])
             progress.update(parse_task, completed=len(docs))
-        x = [features.sentence_features(d, users, words) for d in docs]
-        y = [list(rules.label(d, users).labels) for d in docs]
+        people = [frozenset(u.lower() for u in s.users) for s in sentences]
+        x = [features.sentence_features(d, u, words) for d, u in zip(docs, people)]
+        y = [list(rules.label(d, u).labels) for d, u in zip(docs, people)]
 
         search = progress.add_task("choosing c1/c2 (cross-validation)", total=len(C_GRID) * CV_FOLDS)
         folds = list(KFold(CV_FOLDS, shuffle=True, random_state=0).split(x))

@@ -80,6 +80,16 @@ def test_pronoun_is_ambiguous_with_several_other_users():
     assert u.target is None  # the dialogue falls back to the speaker
 
 
+@pytest.mark.parametrize("text, users, target", [
+    ("Give Ana the apple.", ("host", "Ana"), "Ana"),
+    ("Bring the book to Tomasz.", ("host", "Tomasz"), "Tomasz"),
+    ("Give the host a book to read.", ("host", "Furong"), "host"),
+])
+def test_any_user_name_is_a_target(text, users, target):
+    """Names the corpus never saw: the tagger learned what a user's name is, not one name."""
+    assert understand(text, users, users[-1]).target == target
+
+
 def test_speaker_other_than_host():
     assert understand("Give me the apple.", USERS, "Furong").target == "Furong"
 

@@ -90,7 +90,6 @@
       expect: {hands_over: remote, to: Furong}
 
 - name: speaker-furong-gives-host
-  known_failure: "the CRF does not tag 'the host' as the person (no training sentence names the host)"
   scene: [cup, bottle, book, remote]
   users: [host, Furong]
   speaker: Furong

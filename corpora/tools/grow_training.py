@@ -618,6 +618,19 @@ def build_commands(rng, blocked):
     return final
 
 
+def vary_people(records, rng):
+    """Name someone other than Furong in about a third of the sentences that name Furong."""
+    for r in records:
+        if "Furong" in r["text"] and rng.random() < 0.35:
+            name = rng.choice(POOLS["other_people"])
+            r["text"] = r["text"].replace("Furong", name)
+            for key in ("target_word", "target"):
+                if r.get(key) == "Furong":
+                    r[key] = name
+            r["users"] = ["host", name]
+    return records
+
+
 def write_jsonl(path: Path, records):
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("".join(json.dumps(r, ensure_ascii=False) + "\n" for r in records))
@@ -626,9 +639,10 @@ def write_jsonl(path: Path, records):
 def main():
     blocked = Blocked(held_out_texts())
     rng = random.Random(SEED)
-    requests = build_requests(rng, blocked)
-    feedback = build_feedback(random.Random(SEED + 1), blocked)
-    commands = build_commands(random.Random(SEED + 2), blocked)
+    people = random.Random(SEED + 3)
+    requests = vary_people(build_requests(rng, blocked), people)
+    feedback = vary_people(build_feedback(random.Random(SEED + 1), blocked), people)
+    commands = vary_people(build_commands(random.Random(SEED + 2), blocked), people)
     names = set(CAT.names)
     for r in requests:
         assert r["goal"] and set(r["goal"]) <= names, r

@@ -271,3 +271,7 @@ commands:
   clear_program: ["clear the program", "delete the program", "erase the program", "clear the recorded program", "wipe the program", "reset the program", "delete the recorded sequence"]
 command_prefixes: ["", "", "please ", "robot, ", "now ", "okay, ", "could you ", "can you "]
 command_suffixes: ["", "", "", " please", " now", ", thanks"]
+# Other people at the table: some training sentences name one of these instead of Furong (with
+# that person in the sentence's "users"), so the tagger learns what a user's name is rather than
+# the one name Furong.
+other_people: [Ana, Tom, Priya, Kenji, Maria, Olu, Sven, Mei, Diego, Aisha, Lukas, Zara, Noor, Ivan]
