@@ -114,7 +114,11 @@ class DialogueManager:
         request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.session.scene))
         if not u.item:
             return self._next(request)
-        return self._propose(request.with_query(self._query(u)))
+        request = request.with_query(self._query(u))
+        by_name = named(u.item.words, self.session.scene) - request.rejected
+        if len(by_name) == 1:  # "no, the apple": a correction that names the object decides
+            return self._offer(request, tuple(by_name), self._ranking(request))
+        return self._propose(request)
 
     def _next(self, request: RequestState):
         return self._propose(request)

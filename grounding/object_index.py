@@ -13,7 +13,7 @@ from grounding.catalog import CATALOG_PATH, Catalog, load_catalog
 from grounding.embeddings import encode_batch, word_vector
 from grounding.store import cache_dir, write_atomic
 
-INDEX_VERSION = "1"
+INDEX_VERSION = "2"
 
 
 @dataclass(frozen=True)
@@ -26,7 +26,12 @@ class ObjectIndex:
     knowledge_vectors: np.ndarray     # MiniLM of each use, need and hypernym
     knowledge_owner: np.ndarray
     glove_labels: tuple[tuple[np.ndarray, ...], ...]  # GloVe of the name and each alias
-    label_words: tuple[frozenset[str], ...]           # every word of the name and aliases
+    # the words of the name and of each alias; one names the object when all its words are said
+    label_words: tuple[tuple[frozenset[str], ...], ...]
+
+    def is_named(self, position: int, words: set[str]) -> bool:
+        """"phone" names the cell phone (an alias); "hot" alone does not name the hot dog."""
+        return any(label <= words for label in self.label_words[position])
 
     def position(self, name: str) -> int:
         return self.names.index(name)
@@ -52,7 +57,7 @@ def _build(catalog: Catalog) -> ObjectIndex:
         knowledge_vectors=encode_batch(knowledge),
         knowledge_owner=np.array(knowledge_owner),
         glove_labels=glove,
-        label_words=tuple(frozenset(w for label in (it.name, *it.aliases) for w in label.lower().split())
+        label_words=tuple(tuple(frozenset(label.lower().split()) for label in (it.name, *it.aliases))
                           for it in catalog.items),
     )
 

@@ -151,6 +151,36 @@ def euclidean_clusters(points: np.ndarray, tolerance: float = 0.008,
     return clusters
 
 
+def _min_area_axis(uv: np.ndarray, major: np.ndarray) -> np.ndarray:
+    """Length axis of the smallest-area rectangle around uv when it beats PCA's clearly.
+
+    A camera sees a box's top and one or two sides, which tilts the PCA axes (6 deg on a
+    cake); the minimum-area rectangle of the convex hull gets the box's own axes.
+    """
+    if len(uv) < 8:
+        return major
+    hull = cv2.convexHull(uv.astype(np.float32)).reshape(-1, 2).astype(float)
+
+    def extents(theta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        a = np.stack([np.cos(theta), np.sin(theta)])
+        b = np.stack([-np.sin(theta), np.cos(theta)])
+        pa, pb = hull @ a, hull @ b
+        return pa.max(0) - pa.min(0), pb.max(0) - pb.min(0)
+
+    base = math.atan2(major[1], major[0])
+    theta = base + np.radians(np.arange(-45.0, 45.0, 0.5))
+    ea, eb = extents(theta)
+    k = int(np.argmin(ea * eb))
+    fine = theta[k] + np.radians(np.arange(-0.5, 0.5, 0.05))
+    fa, fb = extents(fine)
+    j = int(np.argmin(fa * fb))
+    pa0, pb0 = extents(np.array([base]))
+    if fa[j] * fb[j] > 0.97 * pa0[0] * pb0[0]:
+        return major
+    t = fine[j] if fa[j] >= fb[j] else fine[j] + math.pi / 2
+    return np.array([math.cos(t), math.sin(t)])
+
+
 def oriented_box(points: np.ndarray, plane: Plane) -> tuple[np.ndarray, tuple, float]:
     """PCA box of an object resting on the plane: (centre, (l, w, h), yaw).
 
@@ -168,6 +198,7 @@ def oriented_box(points: np.ndarray, plane: Plane) -> tuple[np.ndarray, tuple, f
     cov = np.cov((uv - mean).T) if len(uv) > 2 else np.eye(2)
     evals, evecs = np.linalg.eigh(cov)
     major = evecs[:, np.argmax(evals)]
+    major = _min_area_axis(uv, major)
     minor = np.array([-major[1], major[0]])
     pa, pb = uv @ major, uv @ minor
     lo_a, hi_a = pa.min(), pa.max()

@@ -101,7 +101,7 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
     else:
         glove = np.zeros(len(rows), dtype=np.float32)
     wanted = set(words)
-    lexical = np.array([float(bool(index.label_words[obj] & wanted)) for obj in rows], dtype=np.float32)
+    lexical = np.array([float(index.is_named(obj, wanted)) for obj in rows], dtype=np.float32)
     return np.column_stack([
         names[0], descriptions[0], knowledge[0],
         labels[1], descriptions[1], knowledge[1],
@@ -151,7 +151,7 @@ def named(words: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
     """Scene objects one of the words names, by a word of their name or an alias."""
     index = object_index()
     wanted = set(words)
-    return frozenset(name for name in scene if index.label_words[index.position(name)] & wanted)
+    return frozenset(name for name in scene if index.is_named(index.position(name), wanted))
 
 
 def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
