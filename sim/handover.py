@@ -28,8 +28,9 @@ FINGER_OPEN = 0.04
 STEP_BUDGET = 9000               # per handover (36 s of simulated time)
 PRE_GRASP = 0.10                 # approach distance
 LIFT = 0.10
-VEL_LIMIT, ACC_LIMIT = 1.6, 2.5
-HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")  # rad/s, rad/s^2 for time parameterisation
+VEL_LIMIT, ACC_LIMIT = 1.6, 2.5  # rad/s, rad/s^2 for time parameterisation
+HELD_PAD = 0.008                 # planner padding around a carried object
+HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")
 
 
 class UnknownName(KeyError):
@@ -112,15 +113,24 @@ def grasp_candidates(det: DetectedObject, table_z: float = 0.0) -> list[Grasp]:
             if abs(l - w) < 0.01:   # round: several equivalent closing directions
                 radial = math.atan2(cy, cx)
                 dirs = [radial + math.pi / 2, radial - math.pi / 2, radial, radial + math.pi]
-            # long objects: off-centre grasps along the length when a neighbour blocks the hand
-            shifts = [0.0] + ([0.035, -0.035, 0.06, -0.06] if l > 0.11 else [])
+            # off-centre grasps along the length when a neighbour blocks the hand (the
+            # pads stay >= 2 cm inside the ends), then a shallower grasp (hand higher up)
+            if l > 0.11:
+                shifts = [0.0, 0.035, -0.035, 0.06, -0.06]
+            elif l > 0.075:
+                s_max = l / 2 - 0.02
+                shifts = [0.0, 0.5 * s_max, -0.5 * s_max, s_max, -s_max]
+            else:
+                shifts = [0.0]
+            depths = [z] + ([h - 0.012] if h - 0.012 > z + 0.008 else [])
             axis = np.array([math.cos(det.yaw), math.sin(det.yaw), 0.0])
-            for shift in shifts:
-                for d in dirs:
-                    rot = _tcp_rotation("top", d)
-                    p = np.array([cx, cy, bottom + z]) + axis * shift
-                    out.append(Grasp("top", sapien.Pose(p, _rot_to_quat(rot)),
-                                     np.array([0.0, 0.0, -1.0]), w, z))
+            for depth in depths:
+                for shift in shifts:
+                    for d in dirs:
+                        rot = _tcp_rotation("top", d)
+                        p = np.array([cx, cy, bottom + depth]) + axis * shift
+                        out.append(Grasp("top", sapien.Pose(p, _rot_to_quat(rot)),
+                                         np.array([0.0, 0.0, -1.0]), w, depth))
         else:
             if h < 0.05 or max(l, w) > 0.075:
                 continue
@@ -197,15 +207,28 @@ class HandoverSimulator:
         for name in self._object_names:
             world.remove_object(name)
         self._object_names = []
+        self._target_obstacle(None)
         for det in detections:
             if det.name == exclude:
                 continue
-            l, w, h = det.extents
             name = f"obj:{det.name}"
-            pose = sapien.Pose(det.centroid, [math.cos(det.yaw / 2), 0, 0, math.sin(det.yaw / 2)])
-            world.add_object(_box_object(name, np.array([l, w, h]) / 2 + 0.006, pose))
+            world.add_object(self._det_box(name, det))
             self.planner.acm.set_entry("table", name, True)
             self._object_names.append(name)
+
+    @staticmethod
+    def _det_box(name: str, det: DetectedObject, pad: float = 0.006):
+        pose = sapien.Pose(det.centroid, [math.cos(det.yaw / 2), 0, 0, math.sin(det.yaw / 2)])
+        return _box_object(name, np.array(det.extents) / 2 + pad, pose)
+
+    def _target_obstacle(self, det: DetectedObject | None) -> None:
+        """Show the target to the planner (moving to the pre-grasp) or hide it (grasping)."""
+        world = self.planner.planning_world
+        if "target" in world.get_object_names():
+            world.remove_object("target")
+        if det is not None:
+            world.add_object(self._det_box("target", det, pad=0.01))
+            self.planner.acm.set_entry("table", "target", True)
 
     # ---- primitive skills -----------------------------------------------------------
     def _spend(self, n: int) -> None:
@@ -303,23 +326,39 @@ class HandoverSimulator:
         if drift > 0.03:
             raise HandoverFailed(f"slip during {stage} ({drift * 100:.1f} cm)")
 
-    def _pick(self, det: DetectedObject) -> Grasp:
+    def _pick(self, det: DetectedObject, skip: int = 0) -> Grasp:
+        """Move the open hand into the first reachable grasp (after `skip` feasible ones)."""
         tried = []
         for grasp in grasp_candidates(det):
             pre = sapien.Pose(grasp.pose.p - grasp.approach * PRE_GRASP
                               + (0, 0, 0.03 if grasp.kind == "side" else 0.0), grasp.pose.q)
-            if not (self._ik_ok(grasp.pose) and self._ik_ok(pre)):
+            self._target_obstacle(None)
+            if not self._ik_ok(grasp.pose):
                 tried.append(f"{grasp.kind}: no IK")
+                continue
+            self._target_obstacle(det)     # the path to the pre-grasp must not sweep the target
+            if not self._ik_ok(pre):
+                tried.append(f"{grasp.kind}: no IK")
+                continue
+            if skip > 0:
+                skip -= 1
                 continue
             try:
                 self.open_gripper()
                 self.move_to_pose(pre)
+                self._target_obstacle(None)
                 self.move_to_pose(grasp.pose, screw=True)
+                off = np.linalg.norm(self.table.tcp_pose().p - grasp.pose.p)
+                if off > 0.015:   # stopped on the object or a neighbour
+                    raise HandoverFailed(f"approach blocked ({off * 100:.1f} cm short)")
             except HandoverFailed as exc:
                 tried.append(f"{grasp.kind}: {exc}")
+                self._target_obstacle(None)
                 self._back_off()
                 continue
+            self._target_obstacle(None)
             return grasp
+        self._target_obstacle(None)
         self.debug = tried
         if tried and all("no IK" in t for t in tried):
             raise HandoverFailed(f"unreachable: no grasp pose for {det.name} is reachable")
@@ -413,12 +452,23 @@ class HandoverSimulator:
             target = next((d for d in dets if d.name == item), None)
             if target is None:
                 raise HandoverFailed(f"perception did not find the {item}")
-            self._sync_planning_world(dets, exclude=item)
-            grasp = self._pick(target)
-            grasp_kind = grasp.kind
-            opening = self.close_gripper()
-            if opening < 0.25 * grasp.width:
-                raise HandoverFailed(f"grasp missed the {item} (fingers closed to {opening * 1000:.0f} mm)")
+            for attempt in range(2):
+                self._sync_planning_world(dets, exclude=item)
+                grasp = self._pick(target, skip=attempt)
+                grasp_kind = grasp.kind
+                opening = self.close_gripper()
+                if opening >= 0.25 * grasp.width:
+                    break
+                missed = f"grasp missed the {item} (fingers closed to {opening * 1000:.0f} mm)"
+                if attempt == 1:
+                    raise HandoverFailed(missed)
+                # retry once: back off, look again (the object may have moved), next grasp
+                self.open_gripper()
+                self._back_off()
+                dets = self.perceive()
+                target = next((d for d in dets if d.name == item), None)
+                if target is None or target.centroid[2] < -0.05:
+                    raise HandoverFailed(missed)
             grip_rel = self._relative(item)
             lift = self.table.tcp_pose()
             self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
@@ -426,19 +476,27 @@ class HandoverSimulator:
             l, w, h = target.extents
             obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
             rel = (lift.inv() * obj_pose)
-            self._attach_held([max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)], rel)
+            # the carry plans around a padded box; the final descent onto the palm uses a
+            # slightly smaller one (it has to come within millimetres of the plate and rims)
+            small = [max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)]
+            big = [l + 2 * HELD_PAD, w + 2 * HELD_PAD, h + 2 * HELD_PAD]
+            self._attach_held(big, rel)
             attached = True
             user = self.table.user(to)
             placed = False
             errors = []
             for place, approach in self._place_candidates(grasp, user, target.extents, rel):
                 pre = sapien.Pose(place.p + [0, 0, 0.08], place.q)
-                if not (self._ik_ok(place) and self._ik_ok(pre)):
+                self._attach_held(small, rel)
+                ok = self._ik_ok(place)
+                self._attach_held(big, rel)
+                if not (ok and self._ik_ok(pre)):
                     errors.append("no IK")
                     continue
                 try:
                     self.move_to_pose(pre, planning_time=1.5)
                     self._check_held(item, grip_rel, "carry")
+                    self._attach_held(small, rel)
                     self.move_to_pose(place, screw=True)
                 except HandoverFailed as exc:
                     if "slip" in str(exc) or "fell" in str(exc):

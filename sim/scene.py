@@ -32,6 +32,7 @@ FLOOR_Z = -0.75                  # ground plane (table height 75 cm)
 SECTOR_R = (0.34, 0.64)          # item layout: radius from the base ...
 SECTOR_ANGLE = math.radians(52)  # ... and +- this angle from the x axis
 LAYOUT_CLEARANCE = 0.016         # each footprint inflated by this on every side
+FINGER_PATCH_RADIUS = 0.008       # torsional friction radius of the finger pads
 PALM_SIZE = (0.16, 0.16, 0.01)   # palm plate (x, y, thickness)
 PALM_RIM = 0.02                  # rim height above the plate
 PALM_RIM_T = 0.004              # rim wall thickness
@@ -322,6 +323,12 @@ class TableScene:
         for joint in self.finger_joints:
             joint.set_drive_property(stiffness=2000.0, damping=100.0, force_limit=40.0)
         self.links = {link.name: link for link in self.robot.links}
+        # rubber pads touch over an area, not a point: give the finger contacts torsional
+        # friction (PhysX patch radius), or long thin objects pivot about the closing axis
+        for finger in ("panda_leftfinger", "panda_rightfinger"):
+            for shape in self.links[finger].get_collision_shapes():
+                shape.set_patch_radius(FINGER_PATCH_RADIUS)
+                shape.set_min_patch_radius(FINGER_PATCH_RADIUS)
         self.tcp = self.links["panda_hand_tcp"]
         self.robot_entity_ids = {link.entity.per_scene_id for link in self.robot.links}
 

@@ -44,6 +44,23 @@ def test_clusters_and_oriented_boxes():
     assert abs(math.remainder(yaw - 0.5, math.pi)) < 0.05
 
 
+def test_oriented_box_yaw_of_a_box_seen_from_one_corner():
+    """Top plus two side faces tilt PCA's axes; the minimum-area rectangle does not."""
+    l, w, h = 0.08, 0.05, 0.06
+    plane = ransac_plane(_table())
+    for yaw in (0.137, -0.9, 1.3):
+        pts = _box_top_and_sides((0.45, 0.1), (l, w, h), yaw, step=0.002)
+        ys = np.arange(-l / 2, l / 2 + 1e-9, 0.002)
+        zs = np.arange(0, h + 1e-9, 0.002)
+        side2 = np.array([[x, w / 2, z] for x in ys for z in zs])     # the long side face
+        c, s = math.cos(yaw), math.sin(yaw)
+        side2 = side2 @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]).T + [0.45, 0.1, 0.0]
+        pts = np.vstack([pts, side2, side2[::2]])                    # uneven point density
+        centre, (bl, bw, bh), byaw = oriented_box(pts, plane)
+        assert abs(math.remainder(byaw - yaw, math.pi)) < math.radians(1.0)
+        assert abs(bl - l) < 0.003 and abs(bw - w) < 0.003
+
+
 def test_segment_objects_labels_from_segmentation_ids():
     a = _box_top_and_sides((0.3, 0.1), (0.12, 0.05, 0.03), 0.5)
     b = _box_top_and_sides((0.5, -0.2), (0.08, 0.04, 0.06), -1.0)
