@@ -565,8 +565,13 @@ def build_feedback(rng, blocked):
     # no + new item info + target change
     for adj, goal in list(P["something_adjectives"].items())[:12]:
         fb(f"No, something {adj} for Furong", "no_info", [adj], "Furong", "Furong", goal)
+    return unique_shuffled(out, blocked, rng)
+
+
+def unique_shuffled(records, blocked, rng):
+    """Each text once (case-insensitive), none that copies a held-out sentence, in seeded order."""
     seen, final = set(), []
-    for r in out:
+    for r in records:
         if r["text"].lower() not in seen and normalise(r["text"]) not in blocked:
             seen.add(r["text"].lower())
             final.append(r)
@@ -609,13 +614,7 @@ def build_commands(rng, blocked):
         for fr in P[name]:
             for _ in range(3):
                 cmd(dress(fr), name)
-    seen, final = set(), []
-    for r in out:
-        if r["text"].lower() not in seen and normalise(r["text"]) not in blocked:
-            seen.add(r["text"].lower())
-            final.append(r)
-    rng.shuffle(final)
-    return final
+    return unique_shuffled(out, blocked, rng)
 
 
 def vary_people(records, rng):
