@@ -25,9 +25,14 @@ class Analysis:
     case: EvalCase
     understanding: Understanding
     candidates: tuple[str, ...]      # the scene less what the sentence rules out
-    features: np.ndarray             # evidence rows for the candidates
+    rows: np.ndarray                 # the candidates' positions in the catalog
     catalog_features: np.ndarray     # evidence rows for every catalog object (the yardstick)
     baseline: np.ndarray             # the MiniLM sentence baseline's scores over the scene
+
+    @property
+    def features(self) -> np.ndarray:
+        """Evidence rows for the candidates."""
+        return self.catalog_features[self.rows]
 
     @property
     def expected_mask(self) -> np.ndarray:
@@ -79,9 +84,8 @@ def analyse(cases: list[EvalCase], progress: Progress | None = None) -> list[Ana
         excluded = ruled_out(u.negated, case.scene)
         candidates = tuple(n for n in case.scene if n not in excluded) or case.scene
         catalog = evidence(query, index.names, index)
-        analyses.append(Analysis(case, u, candidates,
-                                 catalog[[index.position(n) for n in candidates]], catalog,
-                                 baseline_scores(case.text, case.scene)))
+        analyses.append(Analysis(case, u, candidates, np.array([index.position(n) for n in candidates]),
+                                 catalog, baseline_scores(case.text, case.scene)))
         if progress:
             progress.advance(task)
     return analyses

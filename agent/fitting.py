@@ -14,6 +14,7 @@ from sklearn.model_selection import GroupKFold
 
 from agent.evaluate import Analysis, score
 from agent.policy import Policy
+from grounding.ranking import standardise
 
 MAX_PAIRS_PER_CASE = 40
 # A choice question is worth asking when it saves a wrong first proposal about one time in
@@ -65,9 +66,7 @@ class TradeOff:
 
 def standardised(analysis: Analysis, weights: np.ndarray) -> np.ndarray:
     """The candidates' scores on the catalog-standardised scale the dialogue uses."""
-    catalog = analysis.catalog_features @ weights
-    spread = float(catalog.std()) or 1.0
-    return (analysis.features @ weights - np.median(catalog)) / spread
+    return standardise(analysis.catalog_features @ weights)[analysis.rows]
 
 
 def trade_off(analyses: list[Analysis], weights: np.ndarray, gaps: list[float]) -> list[TradeOff]:

@@ -69,7 +69,6 @@ class DialogueManager:
     # -- decide -------------------------------------------------------------------------------
     def _decide(self, u: Understanding, request: RequestState | None):
         """Returns (decision, request state after the turn, ranking or None, RR if it closed)."""
-        speaker = self.session.speaker
         if u.kind is Kind.UNKNOWN:
             return Decision(Action.NOT_UNDERSTOOD), request, None, None
         if u.kind is Kind.NEVER_MIND:
@@ -87,7 +86,7 @@ class DialogueManager:
                 return Decision(Action.ASK_CHOICE, request.offered, request.target), request, None, None
             return self._accept(request, request.offered[0])
         if u.kind in {Kind.NO, Kind.OTHER_ONE}:
-            return self._next(request.rejecting(request.offered))
+            return self._propose(request.rejecting(request.offered))
         request = replace(request, target=u.target or request.target)
         if u.item:
             chosen = self._chosen(u, request)
@@ -113,14 +112,11 @@ class DialogueManager:
         request = request.rejecting(request.offered)
         request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.session.scene))
         if not u.item:
-            return self._next(request)
+            return self._propose(request)
         request = request.with_query(self._query(u))
         by_name = named(u.item.words, self.session.scene) - request.rejected
         if len(by_name) == 1:  # "no, the apple": a correction that names the object decides
             return self._offer(request, tuple(by_name), self._ranking(request))
-        return self._propose(request)
-
-    def _next(self, request: RequestState):
         return self._propose(request)
 
     def _propose(self, request: RequestState):
