@@ -11,7 +11,7 @@ The simulated person says `opening`, then answers every question truthfully and 
     proposal of another item                  -> the next unused hint, then a plain "no"
     choice question offering the goal         -> "the <goal>" (", for <target>" if the agent's
                                                  question is for someone else)
-    choice question without the goal          -> "neither"
+    choice question without the goal          -> the next unused hint, then "neither"
 The episode succeeds when the agent hands the goal to the target within MAX_PROPOSALS
 proposals (a choice question counts as a proposal, and as a question). It fails on a wrong
 hand-over, on "nothing fits", "give up", "not understood", or anything else that ends the
@@ -155,8 +155,8 @@ def run_episode(episode: Episode) -> EpisodeResult:
                 text = f"the {episode.goal}"
                 if decision.target != episode.target:
                     text += f", for {_for(episode.target, episode.speaker)}"
-            else:
-                text = "neither"
+            else:  # a wrong choice is a wrong proposal: say why, as to any other
+                text = hints.pop(0) if hints else "neither"
         elif decision.item == episode.goal:
             text = ("yes" if decision.target == episode.target
                     else f"no, it's for {_for(episode.target, episode.speaker)}")

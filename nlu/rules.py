@@ -75,7 +75,8 @@ def _placeholder_content(token: Token) -> list[Token]:
     if following is not None and following.pos_ in {"ADJ", "ADV"} and following.lower_ not in NOT_DESCRIPTIVE:
         found.append(following)
     for child in token.children:
-        if child.dep_ in {"amod", "acomp"} and child.pos_ in {"ADJ", "VERB"}:
+        # "the long yellow one": the small parser hangs stacked adjectives on as advmod
+        if child.dep_ in {"amod", "acomp", "advmod"} and child.pos_ in {"ADJ", "VERB"}:
             found.append(child)
         elif child.dep_ in {"relcl", "acl"} and child.pos_ in {"VERB", "AUX"}:
             if child.lemma_.lower() not in LIGHT_VERBS:

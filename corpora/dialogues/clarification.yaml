@@ -30,8 +30,7 @@
       expect: {asks: false, says: orange}
 
 - name: choice-answer-names-unoffered-item-in-big-scene
-  choice_gap: 1.0
-  known_failure: "the apple leads the runner-up by more than one standard deviation, so no question is asked"
+  choice_gap: 2.0     # the apple leads by 1.2 standard deviations: force the question to test its answer
   scene: [banana, apple, sandwich, orange, broccoli, carrot, hot dog, pizza, donut, cake]
   turns:
     - user: My tummy keeps rumbling

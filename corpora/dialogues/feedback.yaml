@@ -64,7 +64,6 @@
       expect: {says: banana}    # "Do you mean the banana?" or handing it over: both right
 
 - name: no-with-info-pet-that-sings
-  known_failure: "the CRF tags no item word in 'I mean the one that sings' (relative clause after 'one')"
   scene: [bird, cat, dog, book, cup]
   turns:
     - user: I'd like to play with a pet
@@ -140,7 +139,7 @@
       expect: {hands_over: scissors}
 
 - name: two-rounds-of-information
-  known_failure: "Eq. 4 weighs the first description ('hot drink') as much as the correction ('alcohol')"
+  known_failure: "MiniLM puts 'alcohol' nearer the bottle ('drink', 'beverage') than the wine glass ('drink wine')"
   scene: [cup, bottle, wine glass, bowl, spoon]
   turns:
     - user: I'd like a hot drink

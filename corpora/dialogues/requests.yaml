@@ -113,7 +113,7 @@
       expect: {action: hand_over}
 
 - name: feeling-read-on-the-train
-  known_failure: "ranking: 'bored' pulls the frisbee above the book; 'train ride' adds nothing"
+  known_failure: "'bored' matches the book's and the frisbee's needs equally; nothing links 'train ride' to reading"
   scene: [book, frisbee, bottle, fork, tie]
   turns:
     - user: The train ride is long and I'll be bored

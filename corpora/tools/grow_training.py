@@ -183,6 +183,19 @@ def third(verb_phrase: str) -> str:
     return f"{v} {rest}".strip()
 
 
+DOUBLED_FINAL = {"cut", "hit", "put", "hug", "run", "swim", "get", "sit", "shop", "stir", "jog"}
+
+
+def gerund(verb_phrase: str) -> str:
+    """'type with' -> 'typing with', 'hit the ball' -> 'hitting the ball'."""
+    first, _, rest = verb_phrase.partition(" ")
+    if first in DOUBLED_FINAL:
+        first += first[-1]
+    elif first.endswith("e") and not first.endswith("ee"):
+        first = first[:-1]
+    return f"{first}ing {rest}".strip()
+
+
 def req(text, type_, goal, item_words, target_word, target, structure, frame=None):
     rec = {"text": text, "kind": "request", "type": type_, "goal": sorted(set(goal)),
            "item_words": item_words, "target_word": target_word, "target": target, "structure": structure}
@@ -543,6 +556,18 @@ def build_feedback(rng, blocked):
     for inf, goal in P["something_infinitives"].items():
         for fr in rng.sample(P["feedback_use_frames"], 2):
             fb(f"{rng.choice(pre)} {fr.format(inf=inf)}", "no_info", content_words(inf), None, None, goal)
+    for behaviour, goal in P["object_behaviours"].items():
+        for fr in rng.sample(P["feedback_behaviour_frames"], 3):
+            fb(f"{rng.choice(pre)} {fr.format(b=behaviour)}", "no_info", content_words(behaviour), None, None, goal)
+    for inf, goal in P["something_infinitives"].items():
+        for fr in rng.sample(P["feedback_relative_frames"], 2):
+            fb(f"{rng.choice(pre)} {fr.format(vp=inf.removeprefix('to '))}", "no_info", content_words(inf),
+               None, None, goal)
+    purposes = {inf.removeprefix("to "): goal for inf, goal in P["something_infinitives"].items()}
+    purposes.update(rng.sample(sorted(USE_GOALS.items()), 30))
+    for purpose, goal in purposes.items():
+        for fr in rng.sample(P["feedback_purpose_frames"], 2):
+            fb(f"{rng.choice(pre)} {fr.format(g=gerund(purpose))}", "no_info", content_words(purpose), None, None, goal)
     for it in CAT.items:
         for alias in rng.sample(names_of(it), min(2, len(names_of(it)))):
             fr = rng.choice(P["feedback_alias_frames"])

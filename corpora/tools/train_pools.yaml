@@ -227,6 +227,48 @@ feedback_alias_frames:
   - "I want the {alias}"
   - "give me the {alias}"
   - "the {alias}, please"
+# "The one that ..." replies: what an object does, as a third-person verb phrase -> items.
+# Kept apart from the dev and episode hints, so the tagger must learn the relative clause, not words.
+object_behaviours:
+  barks: [dog]
+  chirps: [bird]
+  tweets: [bird]
+  meows: [cat]
+  wags its tail: [dog]
+  flies in the wind: [kite]
+  bounces: [sports ball]
+  rolls: [sports ball, orange, apple]
+  ticks: [clock]
+  tells the time: [clock]
+  rings: [cell phone]
+  cuts paper: [scissors]
+  keeps the rain off: [umbrella]
+  holds water: [bottle, cup, vase]
+  holds flowers: [vase]
+  plays music: [cell phone, laptop]
+  clicks: [mouse, keyboard]
+  changes the channel: [remote]
+  grows in the garden: [broccoli, carrot]
+  melts in your mouth: [cake, donut]
+feedback_behaviour_frames:
+  - "the one that {b}"
+  - "something that {b}"
+  - "I mean the one that {b}"
+  - "the thing that {b}"
+  - "I want the one which {b}"
+# "The one I ..." replies, made from the something_infinitives ("to eat with" -> "the one I eat with").
+feedback_relative_frames:
+  - "the one I {vp}"
+  - "the one you {vp}"
+  - "the thing I {vp}"
+  - "something I can {vp}"
+# "For ..." replies: the purpose as a gerund ("to type with" -> "for typing").
+feedback_purpose_frames:
+  - "for {g}"
+  - "it's for {g}"
+  - "something for {g}"
+  - "I need it for {g}"
+  - "the one for {g}"
 feedback_colour_frames:
   - "the {colour} one"
   - "I want the {colour} one"
