@@ -4,12 +4,12 @@ VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
 
-.PHONY: chat test setup render-deps browser models clean
+.PHONY: chat test setup render-deps browser models voice clean
 
 chat: setup
 	$(BIN)/handover chat $(ARGS)
 
-test: setup browser
+test: setup browser voice
 	$(BIN)/python -m pytest $(PYTEST_ARGS)
 
 setup: $(INSTALLED) render-deps models
@@ -40,6 +40,15 @@ browser:
 models: $(INSTALLED)
 	@if [ -f sim/assets.py ]; then $(BIN)/python -m sim.assets; fi
 	$(BIN)/handover train --if-needed
+
+# The voice path (chat --voice, transcribe, voice-bench) is an extra, so `make chat` stays lean;
+# `make test` installs it to test it. Debian's espeak-ng, sox, libportaudio2 when run as root.
+voice: $(VENV)/.voice-installed
+	@sh .ci/install-voice.sh
+
+$(VENV)/.voice-installed: pyproject.toml $(INSTALLED)
+	$(BIN)/python -m pip install --quiet -e ".[test,voice]" --config-settings editable_mode=compat
+	@touch $@
 
 clean:
 	rm -rf .cache $(VENV)

@@ -4,8 +4,12 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from grounding.catalog import load_catalog
+
+if TYPE_CHECKING:  # scene_view pulls in OpenCV: only load it when a file has gestures
+    from agent.scene_view import GestureSpec
 
 MAX_FILE_BYTES = 50_000_000
 
@@ -25,7 +29,8 @@ class EvalCase:
     item_words: tuple[str, ...]
     speaker: str
     users: tuple[str, ...]
-    gesture: dict | None = None
+    gesture: GestureSpec | None = None
+    seed: int = 0                    # the layout seed: where the objects stand on the table
 
 
 def read_text(path: Path) -> str:
@@ -84,6 +89,38 @@ def check_people(users: tuple[str, ...], speaker: str, where: str) -> None:
         raise InputError(f"{where}: speaker {speaker!r} is not one of the users {list(users)}")
 
 
+def gesture_spec(raw, where: str, scene: tuple[str, ...]) -> GestureSpec:
+    """A described pointing gesture: {"point_at": ITEM} or {"point_to": [x, y]}, and "noise_deg"."""
+    from agent.scene_view import MAX_NOISE_DEG, GestureSpec, table_error
+
+    example = '{"point_at": "apple", "noise_deg": 5} or {"point_to": [0.4, 0.1]}'
+    if not isinstance(raw, dict):
+        raise InputError(f"{where}: a gesture must be a mapping such as {example}")
+    unknown = sorted(set(map(str, raw)) - {"point_at", "point_to", "noise_deg"})
+    if unknown:
+        raise InputError(f"{where}: unknown gesture key(s) {', '.join(map(repr, unknown))}; "
+                         f"known: point_at, point_to, noise_deg")
+    if ("point_at" in raw) == ("point_to" in raw):
+        raise InputError(f"{where}: a gesture has one of 'point_at' (an item) or 'point_to' "
+                         f"([x, y] on the table, metres), e.g. {example}")
+    noise = raw.get("noise_deg", 0.0)
+    if isinstance(noise, bool) or not isinstance(noise, (int, float)) or not 0 <= noise <= MAX_NOISE_DEG:
+        raise InputError(f"{where}: 'noise_deg' must be a number of degrees from 0 to {MAX_NOISE_DEG:g}")
+    if "point_at" in raw:
+        item = raw["point_at"]
+        if not isinstance(item, str) or item not in scene:
+            raise InputError(f"{where}: 'point_at' must name an item in the scene {list(scene)}")
+        return GestureSpec(point_at=item, noise_deg=float(noise))
+    spot = raw["point_to"]
+    if (not isinstance(spot, list) or len(spot) != 2
+            or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in spot)):
+        raise InputError(f"{where}: 'point_to' must be [x, y], two numbers (metres on the table)")
+    problem = table_error(float(spot[0]), float(spot[1]))
+    if problem:
+        raise InputError(f"{where}: 'point_to' {problem}")
+    return GestureSpec(point_to=(float(spot[0]), float(spot[1])), noise_deg=float(noise))
+
+
 def eval_cases(path: Path) -> list[EvalCase]:
     catalog = load_catalog()
     cases = []
@@ -108,9 +145,15 @@ def eval_cases(path: Path) -> list[EvalCase]:
         target = record.get("target")
         if target is not None and target not in users:
             raise InputError(f"{where}: target {target!r} is not one of the users {list(users)}")
+        gesture = record.get("gesture")
+        if gesture is not None:
+            gesture = gesture_spec(gesture, where, scene)
+        seed = record.get("seed", 0)
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            raise InputError(f"{where}: 'seed' (the layout seed) must be a whole number >= 0")
         cases.append(EvalCase(
             id=str(record["id"]), text=record["text"], scene=scene, expected=expected,
             type=record.get("type"), target=target,
             item_words=_strings(record.get("item_words", []), where, "item_words"),
-            speaker=speaker, users=users, gesture=record.get("gesture")))
+            speaker=speaker, users=users, gesture=gesture, seed=seed))
     return cases

@@ -22,34 +22,61 @@ def _eval(args) -> int:
 
     from agent import evaluate
     from agent.cases import eval_cases
-    from agent.models import ranker
+    from agent.models import attribute_model, ranker
     from agent.tables import eval_table
 
     cases = eval_cases(Path(args.corpus))
-    model = ranker()
+    model, words = ranker(), attribute_model()
     with Progress(transient=True, disable=args.quiet) as progress:
-        results = [evaluate.score(a, model.weights) for a in evaluate.analyse(cases, progress)]
+        analyses = evaluate.analyse(cases, progress)
+    results = [evaluate.score(a, model.weights, words) for a in analyses]
     if args.out:
         evaluate.write_predictions(results, Path(args.out))
     Console().print(eval_table(evaluate.summarise(results), title=f"handover eval {args.corpus}"))
+    if args.modes or args.calibrate:
+        return _modes(args, analyses, model.weights)
+    return 0
+
+
+def _modes(args, analyses, weights) -> int:
+    from rich.console import Console
+
+    from agent import modes
+
+    prepared = modes.prepare(analyses, weights)
+    if not prepared:
+        raise InputError(f"{args.corpus}: no line has a 'gesture': --modes and --calibrate need them")
+    console = Console(width=max(Console().width, 150))  # twelve columns of numbers
+    if args.calibrate:
+        width, epsilon, grid = modes.calibrate(prepared)
+        console.print(grid)
+        console.print(modes.modes_table(prepared, f"modes at the best setting, {args.corpus}", width, epsilon))
+    if args.modes:
+        console.print(modes.modes_table(prepared, f"language / gesture / combined, {args.corpus}"))
     return 0
 
 
 def _train(args) -> int:
     from rich.console import Console
 
-    from agent.models import ranker as load_ranker, train_all
+    from agent.models import attribute_model, dialogue_policy, ranker as load_ranker, train_all
 
     if args.if_needed:
         load_ranker()  # builds only what is missing or stale, with a notice
+        attribute_model()
+        dialogue_policy()
         return 0
     nlu, ranker = train_all()
     console = Console()
     console.print(f"CRF: c1={nlu.c1} c2={nlu.c2} (cross-validated token F1 {nlu.cv_f1:.3f})")
     console.print("ranker weights: " + ", ".join(f"{w:+.2f}" for w in ranker.weights))
-    console.print(f"policy: {ranker.policy}; with every acceptable object removed, "
+    console.print(f"nothing-fits floor {ranker.policy.nothing_fits_below:.2f}; with every acceptable object removed, "
                   f"{ranker.nothing_fits_caught:.0%} of dev requests get 'nothing really fits'")
     console.print("cross-validated MRR: " + ", ".join(f"{t} {v:.3f}" for t, v in ranker.cv_mrr.items()))
+    words = attribute_model()
+    console.print(f"attribute words: {len(words.words)} describing, {len(words.relation_words)} relational, "
+                  f"{len(words.heads)} kind words")
+    console.print(f"choice-question gap (calibrated on simulated dialogues): {dialogue_policy().choice_gap:g}")
     return 0
 
 
@@ -89,6 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="A robot assistant that works out which object you want and hands it over.")
     parser.add_argument("--version", action="version", version=f"handover {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    from agent import voice, voice_bench  # light: the voice extra loads only when used
 
     chat = sub.add_parser("chat", help="talk to the robot (the main job)")
     chat.add_argument("--categories", help="scene = every item of these categories, e.g. food,kitchen,indoor")
@@ -97,6 +125,7 @@ def build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--speaker", help="who is typing (default: the first user)")
     chat.add_argument("--no-sim", action="store_true", help="text only: no physics simulation")
     chat.add_argument("--sessions", help="where session logs go (default ./sessions)")
+    voice.add_chat_options(chat)
     chat.set_defaults(handler=_chat)
 
     train = sub.add_parser("train", help="rebuild the CRF tagger, classifiers and ranker weights")
@@ -108,6 +137,10 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("corpus")
     ev.add_argument("--out", help="write one prediction per line here")
     ev.add_argument("--quiet", action="store_true", help="no progress bar")
+    ev.add_argument("--modes", action="store_true",
+                    help="lines with a gesture: top-1 and MRR of language only, gesture only and both, per noise level")
+    ev.add_argument("--calibrate", action="store_true",
+                    help="lines with a gesture: search the gesture width and fusion floor (on a tuning split)")
     ev.set_defaults(handler=_eval)
 
     dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")
@@ -129,6 +162,8 @@ def build_parser() -> argparse.ArgumentParser:
     report.register(sub)
     bench.register(sub)
     sim_command.register(sub)
+    voice.register(sub)
+    voice_bench.register(sub)
     return parser
 
 

@@ -10,6 +10,9 @@
         - user: yes
           expect: {hands_over: apple, to: host}
 
+A turn may come with a pointing gesture by the speaker: `point_at: ITEM` or `point_to: [x, y]`
+(a spot on the table, metres), and optionally `noise_deg: N` (seeded by the dialogue and turn).
+
 `expect` keys (all optional, all must hold):
     proposes    an item or a list: the agent proposes ("Do you mean ...?") one of them
     to          the person the proposal / choice / hand-over is for
@@ -17,23 +20,33 @@
     offers      a list of two items: the choice question offers exactly these (any order)
     hands_over  an item: the agent hands it over
     action      the decision's action name (propose, ask_choice, hand_over, nothing_fits,
-                give_up, cancel, not_understood, nothing_pending, unsupported)
+                give_up, cancel, not_understood, nothing_pending, arm, record, execute, clear,
+                stop, refuse)
     says        a case-insensitive substring of the agent's reply
+    holds       an item: the robot holds it after the turn; null: its hand is empty
+
+A dialogue with `sim: true` runs on the SAPIEN simulation (agent.sim_robot.SimRobot) instead of
+the text-only robot: one simulator per set of users, restarted on each dialogue's scene.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 import re
+import zlib
 from pathlib import Path
 
+import numpy as np
 import yaml
 
-from agent.cases import InputError, check_people, check_scene, read_text
+from agent.cases import InputError, check_people, check_scene, gesture_spec, read_text
 from agent.decision import Action, Turn
+from agent.scene_view import GestureSpec
 
-DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap"}
-TURN_KEYS = {"user", "expect"}
-EXPECT_KEYS = {"proposes", "to", "asks", "offers", "hands_over", "action", "says"}
+DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap", "sim"}
+GESTURE_KEYS = {"point_at", "point_to", "noise_deg"}
+TURN_KEYS = {"user", "expect"} | GESTURE_KEYS
+EXPECT_KEYS = {"proposes", "to", "asks", "offers", "hands_over", "action", "says", "holds"}
+EMPTY_HAND = ""  # Expect.holds for `holds: null`
 SUFFIXES = (".yaml", ".yml")
 
 
@@ -58,12 +71,14 @@ class Expect:
     hands_over: str | None = None
     action: Action | None = None
     says: str | None = None
+    holds: str | None = None          # an item, EMPTY_HAND, or None: not checked
 
 
 @dataclass(frozen=True)
 class ScriptedTurn:
     user: str
     expect: Expect
+    gesture: GestureSpec | None = None
 
 
 @dataclass(frozen=True)
@@ -76,6 +91,7 @@ class Dialogue:
     turns: tuple[ScriptedTurn, ...]
     known_failure: str | None = None  # why the agent cannot pass this yet (reported as XFAIL)
     choice_gap: float | None = None   # overrides the calibrated policy, to test the choice branch
+    sim: bool = False                 # run on the simulated robot
 
     @property
     def id(self) -> str:
@@ -166,6 +182,8 @@ def _expect(raw, where: str, scene: tuple[str, ...], users: tuple[str, ...]) -> 
         if not isinstance(raw["says"], str) or not raw["says"].strip():
             raise InputError(f"{where}: 'says' must be a non-empty string")
         values["says"] = raw["says"]
+    if "holds" in raw:
+        values["holds"] = EMPTY_HAND if raw["holds"] is None else _items(raw["holds"], where, "holds", scene)[0]
     return Expect(**values)
 
 
@@ -220,17 +238,22 @@ def _dialogue(raw, path: Path, index: int, seen: set[str]) -> Dialogue:
         unknown = sorted(set(map(str, turn)) - TURN_KEYS)
         if unknown:
             raise InputError(f"{at}: unknown key(s) {', '.join(map(repr, unknown))}; "
-                             f"known: user, expect")
+                             f"known: user, expect, point_at, point_to, noise_deg")
         if not isinstance(turn["user"], str) or not turn["user"].strip():
             raise InputError(f"{at}: 'user' must be the (non-empty) sentence the person types")
-        scripted.append(ScriptedTurn(turn["user"], _expect(turn.get("expect"), at, scene, users)))
+        pointing = {k: turn[k] for k in GESTURE_KEYS if k in turn}
+        gesture = gesture_spec(pointing, at, scene) if pointing else None
+        scripted.append(ScriptedTurn(turn["user"], _expect(turn.get("expect"), at, scene, users), gesture))
     known_failure = raw.get("known_failure")
     if known_failure is not None and (not isinstance(known_failure, str) or not known_failure.strip()):
         raise InputError(f"{where}: 'known_failure' must say why, in words")
     choice_gap = raw.get("choice_gap")
     if choice_gap is not None and (isinstance(choice_gap, bool) or not isinstance(choice_gap, (int, float))):
         raise InputError(f"{where}: 'choice_gap' must be a number")
-    return Dialogue(name, path, scene, users, speaker, tuple(scripted), known_failure, choice_gap)
+    sim = raw.get("sim", False)
+    if not isinstance(sim, bool):
+        raise InputError(f"{where}: 'sim' must be true or false")
+    return Dialogue(name, path, scene, users, speaker, tuple(scripted), known_failure, choice_gap, sim)
 
 
 def load_file(path: Path) -> list[Dialogue]:
@@ -268,8 +291,9 @@ def _describe(turn: Turn) -> str:
     return " ".join(parts)
 
 
-def mismatch(expect: Expect, turn: Turn) -> str | None:
-    """Why the turn does not meet the expectation, or None when it does."""
+def mismatch(expect: Expect, turn: Turn, held: str | None = None) -> str | None:
+    """Why the turn does not meet the expectation (`held`: what the robot holds after it),
+    or None when it does."""
     d = turn.decision
     got = _describe(turn)
     if expect.proposes is not None and not (d.proposes and d.item in expect.proposes):
@@ -290,21 +314,55 @@ def mismatch(expect: Expect, turn: Turn) -> str | None:
         return f"expected it for {expect.to}, got {got}"
     if expect.says is not None and expect.says.lower() not in turn.reply.lower():
         return f"expected the reply to contain {expect.says!r}"
+    if expect.holds is not None and (held or EMPTY_HAND) != expect.holds:
+        return (f"expected the robot to hold {expect.holds or 'nothing'}, "
+                f"it holds {held or 'nothing'} ({got})")
     return None
 
 
-def run_dialogue(dialogue: Dialogue, on_turn=None) -> Result:
-    from agent.manager import new_manager
+def sim_robot(dialogue: Dialogue, robots: dict):
+    """The simulated robot for a `sim: true` dialogue: one per set of users (a build compiles
+    the renderer's shaders, seconds), restarted on this dialogue's scene."""
+    from agent.sim_robot import SimRobot
 
-    manager = new_manager(dialogue.scene, dialogue.users, dialogue.speaker,
-                          choice_gap=dialogue.choice_gap)
+    robot = robots.get(dialogue.users)
+    if robot is None:
+        robot = robots[dialogue.users] = SimRobot(dialogue.scene, dialogue.users)
+    else:
+        robot.restart(dialogue.scene)
+    return robot
+
+
+def run_dialogue(dialogue: Dialogue, on_turn=None, robots: dict | None = None) -> Result:
+    """Run one dialogue; a `sim: true` one on a simulator from `robots` (users -> SimRobot),
+    or on one of its own."""
+    from agent.manager import new_manager
+    from agent.sim_robot import SimUnavailable
+
+    own = {} if robots is None else None
+    try:
+        robot = sim_robot(dialogue, robots if own is None else own) if dialogue.sim else None
+        return _run(dialogue, new_manager(dialogue.scene, dialogue.users, dialogue.speaker,
+                                          robot=robot, choice_gap=dialogue.choice_gap), on_turn)
+    except SimUnavailable as exc:
+        return Result(dialogue, passed=False, failed_turn=1, mismatch=str(exc))
+    finally:
+        for robot in (own or {}).values():
+            robot.close()
+
+
+def _run(dialogue: Dialogue, manager, on_turn) -> Result:
     result = Result(dialogue, passed=True)
     for number, scripted in enumerate(dialogue.turns, 1):
-        turn = manager.turn(scripted.user)
+        gesture = None
+        if scripted.gesture is not None:
+            rng = np.random.default_rng([zlib.crc32(dialogue.id.encode()), number])
+            gesture = manager.look().point(dialogue.speaker, scripted.gesture, rng)
+        turn = manager.turn(scripted.user, gesture)
         result.transcript.append(turn)
         if on_turn is not None:
             on_turn(number, scripted, turn)
-        why = mismatch(scripted.expect, turn)
+        why = mismatch(scripted.expect, turn, manager.robot.held)
         if why is not None:
             result.passed, result.failed_turn, result.mismatch, result.reply = False, number, why, turn.reply
             break
@@ -324,10 +382,11 @@ def run_suites(paths: list[Path], verbose: bool = False) -> int:
                       f"{turn.understanding.kind.value})[/]")
 
     passed = failed = known = 0
+    robots: dict = {}  # the `sim: true` dialogues share one simulator per set of users
     for dialogue in dialogues:
         if verbose:
             console.print(f"[bold]{escape(dialogue.id)}[/]  scene: {escape(', '.join(dialogue.scene))}")
-        result = run_dialogue(dialogue, show if verbose else None)
+        result = run_dialogue(dialogue, show if verbose else None, robots)
         if dialogue.known_failure and not result.passed:
             known += 1
             console.print(f"[yellow]XFAIL[/] {escape(dialogue.id)}: {escape(dialogue.known_failure)}")
@@ -340,6 +399,8 @@ def run_suites(paths: list[Path], verbose: bool = False) -> int:
         else:
             failed += 1
             console.print(f"[red]FAIL[/] {escape(result.explain())}")
+    for robot in robots.values():
+        robot.close()
     colour = "green" if not failed else "red"
     console.print(f"[{colour}]{passed} passed, {failed} failed[/]" + (f", {known} known failures" if known else ""))
     return 1 if failed else 0

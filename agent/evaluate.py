@@ -3,6 +3,7 @@ side with the whole-sentence MiniLM baseline."""
 from __future__ import annotations
 
 import json
+import zlib
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -10,11 +11,16 @@ import numpy as np
 from rich.progress import Progress
 
 from agent.cases import EvalCase
+from grounding.attributes import WordModel, attribute_ranking
 from grounding.embeddings import prefetch
+from grounding.fusion import fuse
+from grounding.gesture import Pointing, pointed
 from grounding.object_index import object_index
-from grounding.ranking import Query, baseline_scores, evidence, ruled_out
+from grounding.perception import DetectedObject
+from grounding.ranking import Query, Ranking, baseline_scores, evidence, rank, ruled_out
 from nlu import Understanding, understand
 from nlu.parse import parse
+from nlu.references import Reference, recipient, reference
 
 MAX_KEYWORDS = 3
 
@@ -28,6 +34,9 @@ class Analysis:
     rows: np.ndarray                 # the candidates' positions in the catalog
     catalog_features: np.ndarray     # evidence rows for every catalog object (the yardstick)
     baseline: np.ndarray             # the MiniLM sentence baseline's scores over the scene
+    pointing: Pointing | None = None          # the case's gesture, simulated
+    seen: tuple[DetectedObject, ...] = ()     # the objects as the agent sees them (the layout)
+    reference: Reference | None = None        # what the sentence says about attributes and places
 
     @property
     def features(self) -> np.ndarray:
@@ -85,20 +94,66 @@ def analyse(cases: list[EvalCase], progress: Progress | None = None) -> list[Ana
         candidates = tuple(n for n in case.scene if n not in excluded) or case.scene
         catalog = evidence(query, index.names, index)
         analyses.append(Analysis(case, u, candidates, np.array([index.position(n) for n in candidates]),
-                                 catalog, baseline_scores(case.text, case.scene)))
+                                 catalog, baseline_scores(case.text, case.scene), *_gesture(case),
+                                 reference(case.text, case.users) or None))
         if progress:
             progress.advance(task)
     return analyses
+
+
+def _gesture(case: EvalCase) -> tuple[Pointing | None, tuple[DetectedObject, ...]]:
+    """The case's pointing ray (noise seeded by the case id) and the layout it points into."""
+    if case.gesture is None:
+        return None, ()
+    from agent.scene_view import layout_view
+
+    view = layout_view(case.scene, case.users, case.seed)
+    rng = np.random.default_rng(zlib.crc32(case.id.encode()))
+    return view.point(case.speaker, case.gesture, rng), view.objects
+
+
+def _seen(analysis: Analysis):
+    """The layout the case's sentence is grounded in, and where the users stand; None when
+    the sampler cannot lay this many objects out."""
+    from agent.scene_view import layout_view
+
+    case = analysis.case
+    try:
+        view = layout_view(case.scene, case.users, case.seed)
+    except RuntimeError:  # too many objects for the table's reachable sector
+        return None
+    return view.objects, {name: at[:2] for name, at in view.shoulders}
+
+
+def language_ranking(analysis: Analysis, weights: np.ndarray) -> Ranking:
+    """The manager's language ranking of the candidates; none of an utterance whose words only
+    point ("give me this"), as the manager does when a gesture comes with it."""
+    u = analysis.understanding
+    queries = [Query(u.text, u.item.words, u.item.phrase)] if u.item else []
+    return rank(queries, analysis.candidates, weights)
 
 
 def reciprocal_rank(order: list[str], expected: tuple[str, ...]) -> float:
     return next((1.0 / (i + 1) for i, name in enumerate(order) if name in expected), 0.0)
 
 
-def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
+def score(analysis: Analysis, weights: np.ndarray, words: WordModel | None = None) -> CaseResult:
+    """The case's ranking and its numbers; with the attribute word model, a sentence that
+    describes attributes or places is ranked by them, as the manager ranks it."""
     case, u = analysis.case, analysis.understanding
-    scores = analysis.features @ weights
-    order = [analysis.candidates[i] for i in np.argsort(-scores, kind="stable")]
+    described = None
+    seen = _seen(analysis) if words is not None and analysis.reference and words.heard(analysis.reference) else None
+    if seen is not None:
+        described = attribute_ranking(words, [analysis.reference], language_ranking(analysis, weights),
+                                      *seen, case.speaker, weights)
+    if analysis.pointing is not None:  # language fused with the gesture, as in the manager
+        base = described or language_ranking(analysis, weights)
+        order = list(fuse(base, [pointed(analysis.pointing, analysis.seen)]).items)
+    elif described is not None:
+        order = list(described.items)
+    else:
+        scores = analysis.features @ weights
+        order = [analysis.candidates[i] for i in np.argsort(-scores, kind="stable")]
     order += [n for n in case.scene if n not in order]  # ruled-out objects go last
     baseline = analysis.baseline
     baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
@@ -106,7 +161,8 @@ def score(analysis: Analysis, weights: np.ndarray) -> CaseResult:
     keywords = u.item.words[:MAX_KEYWORDS]
     extracted = set(keywords) | set(u.item.lemmas[:MAX_KEYWORDS]) | {_lemma(w) for w in keywords}
     item_ok = bool(gold & extracted) if case.item_words else True
-    place_ok = (u.target or case.speaker) == (case.target or case.speaker)
+    target = recipient(u.target, analysis.reference, case.users, case.speaker) if analysis.reference else u.target
+    place_ok = (target or case.speaker) == (case.target or case.speaker)
     return CaseResult(analysis, tuple(order), reciprocal_rank(order, case.expected),
                       reciprocal_rank(baseline_order, case.expected), item_ok, place_ok)
 

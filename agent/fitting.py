@@ -1,8 +1,9 @@
-"""Fitting the ranker's signal weights and calibrating the clarification policy on labelled cases.
+"""Fitting the ranker's signal weights and calibrating the clarification policy.
 
 Weights: a pairwise logistic model (an acceptable object vs. another one in the same scene).
 Honest numbers come from cross-validation grouped by sentence, so the same sentence in two
-scenes never sits on both sides of a split.
+scenes never sits on both sides of a split. The "nothing fits" floor comes from the labelled
+requests; the choice-question gap from simulated dialogues (corpora/episodes/dev.jsonl).
 """
 from __future__ import annotations
 
@@ -13,14 +14,12 @@ from sklearn.linear_model import LogisticRegression
 from sklearn.model_selection import GroupKFold
 
 from agent.evaluate import Analysis, score
-from agent.policy import Policy
 from grounding.ranking import standardise
 
 MAX_PAIRS_PER_CASE = 40
 # A choice question is worth asking when it saves a wrong first proposal about one time in
 # seven or more: both cost the person a turn, and a wrong guess also costs a "no".
 QUESTION_COST = 0.15
-UTILITY_TOLERANCE = 0.002  # the curve is flat near its top: take the fewest questions there
 FLOOR_QUANTILE = 0.03  # at most 3% of answerable requests would be told "nothing fits"
 
 
@@ -57,41 +56,40 @@ def cross_validated_rr(analyses: list[Analysis], folds: int = 5) -> list[float]:
     return rrs
 
 
-@dataclass(frozen=True)
-class TradeOff:
-    gap: float
-    question_rate: float
-    first_offer_success: float
-
-
 def standardised(analysis: Analysis, weights: np.ndarray) -> np.ndarray:
     """The candidates' scores on the catalog-standardised scale the dialogue uses."""
     return standardise(analysis.catalog_features @ weights)[analysis.rows]
 
 
-def trade_off(analyses: list[Analysis], weights: np.ndarray, gaps: list[float]) -> list[TradeOff]:
-    """For each gap: how often the agent would ask, and how often its first offer succeeds."""
-    rows = []
-    for analysis in analyses:
-        scores = standardised(analysis, weights)
-        order = np.argsort(-scores)
-        hits = analysis.expected_mask[order]
-        gap = scores[order[0]] - scores[order[1]] if len(scores) > 1 else float("inf")
-        rows.append((gap, bool(hits[0]), bool(hits[:2].any())))
-    table = []
-    for threshold in gaps:
-        asks = [gap < threshold for gap, _, _ in rows]
-        success = [top2 if ask else top1 for ask, (_, top1, top2) in zip(asks, rows)]
-        table.append(TradeOff(threshold, sum(asks) / len(rows), sum(success) / len(rows)))
-    return table
+@dataclass(frozen=True)
+class DialogueTradeOff:
+    gap: float
+    mean_proposals: float
+    question_rate: float
 
 
-def calibrate(analyses: list[Analysis], weights: np.ndarray) -> tuple[Policy, list[TradeOff]]:
-    gaps = [round(g, 3) for g in np.linspace(0.0, 1.0, 41)]
-    table = trade_off(analyses, weights, gaps)
-    utility = [t.first_offer_success - QUESTION_COST * t.question_rate for t in table]
-    best = next(t for t, u in zip(table, utility) if u >= max(utility) - UTILITY_TOLERANCE)
-    return Policy(choice_gap=best.gap, nothing_fits_below=nothing_fits_floor(analyses, weights)), table
+EPISODE_GAPS = tuple(round(g, 2) for g in np.linspace(0.0, 1.0, 11))
+
+
+def calibrate_choice_gap(episodes, model, advance=lambda: None) -> tuple[float, list[DialogueTradeOff]]:
+    """The gap from simulated dialogues, where each person wants one particular object (the
+    labelled requests accept any suitable one, so there a question rarely pays): fewest proposals,
+    each question costing QUESTION_COST."""
+    from agent.simulate import run_episode, summarise
+
+    table, costs = [], []
+    for gap in EPISODE_GAPS:
+        results = [run_episode(e, model=model, choice_gap=gap) for e in episodes]
+        summary = summarise(results)
+        advance()
+        table.append(DialogueTradeOff(gap, summary.mean_proposals, summary.mean_questions))
+        costs.append(np.array([r.proposals + QUESTION_COST * r.questions for r in results]))
+    means = [c.mean() for c in costs]
+    best = costs[int(np.argmin(means))]
+    # the one-standard-error rule: the fewest questions that are not measurably worse than the best
+    margin = best.std(ddof=1) / np.sqrt(len(best)) if len(best) > 1 else 0.0
+    chosen = next(t for t, m in zip(table, means) if m <= best.mean() + margin)
+    return chosen.gap, table
 
 
 def nothing_fits_floor(analyses: list[Analysis], weights: np.ndarray) -> float:

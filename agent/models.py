@@ -8,7 +8,7 @@ from __future__ import annotations
 import hashlib
 import json
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from importlib import import_module
 from pathlib import Path
@@ -19,13 +19,15 @@ from rich.progress import Progress
 from agent import evaluate, fitting
 from agent.cases import eval_cases
 from agent.policy import Policy
-from grounding import object_index as object_index_module, ranking
+from grounding import attributes, object_index as object_index_module, ranking
 from grounding.catalog import CATALOG_PATH
 from grounding.ranking import FEATURES
 from grounding.store import CORPORA_DIR, cache_dir, write_atomic
 from nlu import model as nlu_model
 
 FIT_CORPUS = CORPORA_DIR / "dev" / "dev.jsonl"  # unseen.jsonl stays out: it is held out
+FIT_EPISODES = CORPORA_DIR / "episodes" / "dev.jsonl"  # calibrates the choice-question gap
+ATTRIBUTE_CORPUS = CORPORA_DIR / "attributes" / "train.jsonl"  # dev/attributes.jsonl is held out
 
 
 @dataclass(frozen=True)
@@ -51,7 +53,7 @@ def ranker_path() -> Path:
 def build_ranker(progress: Progress | None = None) -> RankerModel:
     analyses = evaluate.analyse(eval_cases(FIT_CORPUS), progress)
     weights = fitting.fit_weights(analyses)
-    policy, _ = fitting.calibrate(analyses, weights)
+    policy = Policy(nothing_fits_below=fitting.nothing_fits_floor(analyses, weights))
     rrs = fitting.cross_validated_rr(analyses)
     by_type: dict[str, list[float]] = {}
     for analysis, rr in zip(analyses, rrs):
@@ -94,6 +96,50 @@ def ranker() -> RankerModel:
     return model
 
 
+def _attribute_fingerprint() -> str:
+    from agent import scene_view
+    from nlu import references
+
+    digest = hashlib.sha256(_fingerprint().encode())
+    for path in (ATTRIBUTE_CORPUS, Path(attributes.__file__), Path(references.__file__), Path(scene_view.__file__)):
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def build_attributes(weights: np.ndarray, progress: Progress) -> attributes.WordModel:
+    """The word x attribute model from corpora/attributes/train.jsonl, over the layouts the
+    simulator's sampler gives each case's scene and seed."""
+    from agent.scene_view import layout_view
+    from nlu.corpus import load_training
+    from nlu.parse import parse_many
+    from nlu.references import references
+
+    cases = eval_cases(ATTRIBUTE_CORPUS)
+    task = progress.add_task("learning attribute words", total=len(cases))
+    docs = parse_many([case.text for case in cases])
+    views = [layout_view(case.scene, case.users, case.seed) for case in cases]
+    requests = [s for s in load_training() if s.intent == "request" or s.intent.startswith("command")]
+    plain = [references(doc, s.users) for s, doc in zip(requests, parse_many([s.text for s in requests]))]
+    return attributes.fit(
+        ((references(doc, case.users), view.objects, {n: s[:2] for n, s in view.shoulders}, case.speaker,
+          case.expected[0]) for case, doc, view in zip(cases, docs, views)),
+        plain, weights, _attribute_fingerprint(), lambda: progress.advance(task))
+
+
+@lru_cache(maxsize=1)
+def attribute_model() -> attributes.WordModel:
+    path = cache_dir() / "attributes.pkl"
+    fingerprint = _attribute_fingerprint()
+    model = attributes.loads(path.read_bytes()) if path.is_file() else None
+    if model is None or model.fingerprint != fingerprint:
+        state = "missing" if not path.exists() else "out of date or unreadable"
+        print(f"notice: the attribute word model is {state}; learning it now", file=sys.stderr)
+        with Progress(transient=True) as progress:
+            model = build_attributes(ranker().weights, progress)
+        write_atomic(path, attributes.dumps(model))
+    return model
+
+
 def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
     """`handover train`: rebuild everything, with progress bars."""
     with Progress() as progress:
@@ -101,6 +147,48 @@ def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
         nlu_model.save(nlu)
         nlu_model.load.cache_clear()
         model = build_ranker(progress)
-    _save(model, _fingerprint())
-    ranker.cache_clear()
+        _save(model, _fingerprint())
+        ranker.cache_clear()
+        write_atomic(cache_dir() / "attributes.pkl", attributes.dumps(build_attributes(model.weights, progress)))
+        attribute_model.cache_clear()
     return nlu, model
+
+
+def _policy_fingerprint() -> str:
+    digest = hashlib.sha256(_attribute_fingerprint().encode())
+    for path in (FIT_EPISODES, Path(fitting.__file__), Path(import_module("agent.simulate").__file__)):
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+@lru_cache(maxsize=1)
+def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]]:
+    """The ranker's policy with its choice-question gap calibrated on the simulated dialogues,
+    and the trade-off (mean proposals, question rate) over the gaps tried."""
+    path = cache_dir() / "policy.json"
+    fingerprint = _policy_fingerprint()
+    try:
+        record = json.loads(path.read_text())
+        if record["fingerprint"] == fingerprint:
+            return Policy(**record["policy"]), tuple(fitting.DialogueTradeOff(*t) for t in record["trade_off"])
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
+    state = "missing" if not path.exists() else "out of date or unreadable"
+    print(f"notice: the choice-question gap is {state}; calibrating it on simulated dialogues",
+          file=sys.stderr)
+    from agent.simulate import read_episodes
+
+    model = ranker()
+    with Progress(transient=True) as progress:
+        task = progress.add_task("calibrating the choice gap", total=len(fitting.EPISODE_GAPS))
+        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), model,
+                                                  lambda: progress.advance(task))
+    policy = replace(model.policy, choice_gap=gap)
+    record = {"fingerprint": fingerprint, "policy": policy.__dict__,
+              "trade_off": [[t.gap, t.mean_proposals, t.question_rate] for t in table]}
+    write_atomic(path, json.dumps(record, indent=2).encode())
+    return policy, tuple(table)
+
+
+def dialogue_policy() -> Policy:
+    return dialogue_calibration()[0]

@@ -16,6 +16,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 import unicodedata
 
+import numpy as np
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
@@ -28,10 +29,15 @@ from agent.cases import InputError
 DEFAULT_CATEGORIES = ("food", "kitchen", "indoor")
 ECHO_CHARS = 160          # how much of a piped line is echoed back
 LOG_TEXT_CHARS = 2000     # how much of a line that crashed a turn goes into the log
+POINT_NOISE_DEG = 3.0     # a person's pointing error in the chat, degrees (root mean square)
 
 HELP = """\
 Type what you need in plain English, e.g. "I am thirsty", "something to read for Furong".
 Answer my question with yes or no, or steer me: "no, something sour", "not for me, for Furong".
+Or command the arm: "grasp the cup", "give it to Furong", "put it down (there)", "go home",
+"open/close the gripper", "save this position", "record a program" ... "execute the program".
+  /point ITEM   point at an object (or /point X Y: a spot on the table, metres); the gesture
+                goes with your next line, e.g. /point apple, then "give me this"
   /why    the ranking behind my last suggestion (scores and probabilities)
   /scene  the objects on the table
   /users  the people at the table
@@ -153,12 +159,16 @@ def status_line(session) -> str:
 
 # -- the chat -------------------------------------------------------------------------------------
 class Chat:
+    voice = None  # an agent.voice.Voice that speaks each reply (chat --voice / --audio-out)
+
     def __init__(self, console: Console, manager, log, robot_kind: str, robot=None):
         self.console = console
         self.manager = manager
         self.log = log
         self.robot_kind = robot_kind
         self.robot = robot  # the SimRobot to close at the end, if any
+        self.gesture = None  # a pointing ray for the next utterance (/point)
+        self.rng = np.random.default_rng(0)  # the pointing noise, seeded
 
     @property
     def session(self):
@@ -166,6 +176,8 @@ class Chat:
 
     def say(self, text: str, style: str = "bold cyan") -> None:
         self.console.print(f"[{style}]robot:[/] {escape(printable(text))}")
+        if self.voice is not None:
+            self.voice.speak(text)
 
     def note(self, text: str) -> None:
         self.console.print(f"[dim]{escape(text)}[/dim]")
@@ -196,6 +208,8 @@ class Chat:
             self.manager.reset()
             self.say("OK, I forgot that request. What would you like?" if had
                      else "Nothing was open. What would you like?")
+        elif name == "/point":
+            self.point(line.split()[1:])
         elif name in {"/help", "/?"}:
             self.console.print(escape(HELP))
         else:
@@ -203,16 +217,55 @@ class Chat:
         self._log({"event": "command", "command": name, "time": time.time()})
         return True
 
+    def point(self, words: list[str]) -> None:
+        """/point ITEM or /point X Y: the speaker points there, with a few degrees of noise."""
+        from agent.scene_view import GestureSpec, table_error
+
+        if not words:
+            self.note("usage: /point ITEM, or /point X Y for a spot on the table in metres (see /scene)")
+            return
+        try:
+            x, y = (float(w) for w in words)
+        except ValueError:
+            by_lower = {name.lower(): name for name in self.session.scene}
+            item = by_lower.get(" ".join(words).lower())
+            if item is None:
+                self.note(f"there is no {printable(' '.join(words), 40)} on the table (see /scene)")
+                return
+            spec = GestureSpec(point_at=item, noise_deg=POINT_NOISE_DEG)
+        else:
+            problem = table_error(x, y)
+            if problem:
+                self.note(f"can't point there: {problem}")
+                return
+            spec = GestureSpec(point_to=(x, y), noise_deg=POINT_NOISE_DEG)
+        try:
+            self.gesture = self.manager.look().point(self.session.speaker, spec, self.rng)
+        except ValueError as exc:  # the item is not where the camera can see it
+            self.note(str(exc))
+            return
+        spot = self.gesture.table_spot()
+        where = f", the ray meets the table at ({spot[0]:.2f}, {spot[1]:.2f})" if spot else ""
+        self.note(f"{self.session.speaker} is {spec.describe()}{where}; say what you want")
+        if self.robot is not None:
+            snapshot = self.robot.show_pointing(self.gesture)
+            if snapshot:
+                self.console.print(f"  snapshot: {escape(snapshot)}")
+
     def utterance(self, text: str) -> None:
+        gesture, self.gesture = self.gesture, None  # a gesture goes with one utterance
         try:
             if self.console.is_terminal and self.robot_kind == "sim":
                 with self.console.status("thinking...", spinner="dots"):
-                    turn = self.manager.turn(text)
+                    turn = self.manager.turn(text, gesture)
             else:
-                turn = self.manager.turn(text)
+                turn = self.manager.turn(text, gesture)
         except Exception as exc:  # noqa: BLE001 - one bad turn never ends the chat
             self.failed(text, exc)
             return
+        finally:
+            if gesture is not None and self.robot is not None:
+                self.robot.show_pointing(None)  # the arm comes down
         self.show(turn)
 
     def failed(self, text: str, exc: Exception) -> None:
@@ -288,13 +341,19 @@ def _build(args, console: Console, scene, users, speaker):
             robot.close()
             robot, kind = None, "text"
     manager.robot = robot or TextOnly()
+    if robot is not None:  # point into what the robot's camera sees
+        from agent.scene_view import perceived_view
+        manager.look = lambda: perceived_view(robot.perceive(), users)
     return manager, robot, kind, notices
 
 
 def run_chat(args) -> int:
     scene, users, speaker = scene_and_people(args)  # InputError -> one line, exit 2 (cli.main)
     console = _console()
-    interactive = sys.stdin.isatty()
+    from agent.voice import open_voice
+    voice = open_voice(args, console, users)  # None when typing; InputError -> one line, exit 2
+    listening = voice is not None and voice.listening
+    interactive = sys.stdin.isatty() and not listening
     if interactive:
         try:
             import readline  # noqa: F401 - line editing and history for input()
@@ -337,6 +396,7 @@ def run_chat(args) -> int:
         if robot is not None and robot.rendering:
             robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
         chat = Chat(console, manager, log, kind, robot)
+        chat.voice = voice
         for notice in notices:
             console.print(f"[yellow]{escape(notice)}[/yellow]")
         chat.note(users_line(users, speaker) + f" · robot: {'simulated Panda' if kind == 'sim' else 'text only'}"
@@ -346,7 +406,7 @@ def run_chat(args) -> int:
     try:
         while True:
             try:
-                line = _read_line(interactive)
+                line = voice.listen() if listening else _read_line(interactive)
             except EOFError:
                 if interactive:
                     console.print()
@@ -357,6 +417,10 @@ def run_chat(args) -> int:
             if not interactive:
                 shown = printable(line, ECHO_CHARS)
                 console.print(f"[bold]you>[/] {escape(shown)}")
+            if listening:  # read back what was heard, as Kulecki et al.'s operators heard it
+                ready().say(f"I heard: {line}" if line.strip() else "I heard nothing; please say that again.")
+                if not line.strip():
+                    continue
             stripped = line.strip()
             try:
                 if stripped.startswith("/"):

@@ -265,13 +265,13 @@ def plot_episodes(records: list[dict], out: Path) -> str:
 def plot_trade_off(table: list, chosen: float, out: Path) -> str:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    ax.plot([t.question_rate for t in table], [t.first_offer_success for t in table], "o-",
+    ax.plot([t.question_rate for t in table], [t.mean_proposals for t in table], "o-",
             color=OURS, ms=3)
     best = min(table, key=lambda t: abs(t.gap - chosen))
-    ax.scatter([best.question_rate], [best.first_offer_success], s=80, color=PAPER, zorder=3,
+    ax.scatter([best.question_rate], [best.mean_proposals], s=80, color=PAPER, zorder=3,
                label=f"calibrated gap {chosen:g}")
-    ax.set_xlabel("question rate (choice questions asked)")
-    ax.set_ylabel("first-offer success")
+    ax.set_xlabel("choice questions per dialogue")
+    ax.set_ylabel("mean proposals to the goal")
     ax.legend(fontsize=8)
     return _save(fig, out, "trade_off.png")
 
@@ -301,9 +301,9 @@ def _session_rrs(directory: Path) -> tuple[list[float], int]:
 
 def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
                  sessions: Path | None = None, progress=None) -> Report:
-    from agent import evaluate, fitting
+    from agent import evaluate
     from agent.cases import eval_cases
-    from agent.models import ranker
+    from agent.models import dialogue_calibration, dialogue_policy, ranker
 
     started = time.perf_counter()
     for path in corpora:
@@ -346,7 +346,7 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
         "Summary",
         f"Corpora: {names} ({len(results)} instructions). Ranker cross-validated MRR: "
         + ", ".join(f"{t} {v:.3f}" for t, v in model.cv_mrr.items())
-        + f". Policy: choice gap {model.policy.choice_gap:g}, nothing-fits floor "
+        + f". Policy: choice gap {dialogue_policy().choice_gap:g}, nothing-fits floor "
           f"{model.policy.nothing_fits_below:.3f}, at most {model.policy.max_offers} offers. "
           "Note: the MRR below is in-sample on dev (the weights were fitted on it); "
           "unseen is held out."))
@@ -382,18 +382,15 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
                                    image=plot_ranker_vs_baseline(rows, out)))
     tick()
 
-    dev_analyses = [a for a in analyses if (a.case.type or "") != "unseen"] or analyses
-    gaps = [round(g, 3) for g in [i * 0.025 for i in range(41)]]
-    table = fitting.trade_off(dev_analyses, model.weights, gaps)
+    policy, table = dialogue_calibration()
     report.sections.append(Section(
         "Clarification trade-off",
-        "Question rate vs first-offer success as the choice gap grows (0 to 1 standardised "
-        "score units); "
-        "a choice question counts as a success when the goal is one of the two offered.",
-        image=plot_trade_off(table, model.policy.choice_gap, out),
-        table=(["gap", "question rate", "first-offer success"],
-               [[f"{t.gap:g}", _f(t.question_rate), _f(t.first_offer_success)]
-                for t in table[::5]])))
+        "Choice questions vs proposals needed, over the simulated dev dialogues "
+        "(corpora/episodes/dev.jsonl), as the choice gap grows from 0 to 1 standardised score "
+        "units; a choice question counts as a proposal. The gap is calibrated on this curve.",
+        image=plot_trade_off(table, policy.choice_gap, out),
+        table=(["gap", "questions per dialogue", "mean proposals"],
+               [[f"{t.gap:g}", _f(t.question_rate), _f(t.mean_proposals)] for t in table])))
     tick()
 
     if episode_results:

@@ -113,10 +113,12 @@ def _for(target: str, speaker: str) -> str:
     return "me" if target == speaker else target
 
 
-def run_episode(episode: Episode) -> EpisodeResult:
+def run_episode(episode: Episode, model=None, choice_gap: float | None = None) -> EpisodeResult:
+    """One simulated dialogue (model and choice_gap: a RankerModel and gap other than the trained ones,
+    for calibration)."""
     from agent.manager import new_manager
 
-    manager = new_manager(episode.scene, episode.users, episode.speaker)
+    manager = new_manager(episode.scene, episode.users, episode.speaker, choice_gap=choice_gap, model=model)
     result = EpisodeResult(episode.id, success=False)
     hints = list(episode.hints)
     text = episode.opening

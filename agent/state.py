@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from grounding.fusion import Evidence
 from grounding.ranking import Query
 
 
@@ -14,6 +15,7 @@ class RequestState:
     offered: tuple[str, ...] = ()            # what the open question offers (1 = proposal, 2 = choice)
     offers: int = 0                          # proposals and choice questions made so far
     asked_choice: bool = False
+    pointed: Evidence | None = None          # the latest pointing gesture about this request
 
     def with_query(self, query: Query) -> "RequestState":
         return replace(self, queries=self.queries + (query,))

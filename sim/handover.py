@@ -6,7 +6,8 @@
     sim.reset()                                            # restore the layout
 
 The simulator is structured as primitive skills (move_to_pose, move_to_qpos, open/close
-gripper, grasp, place, go_home) composed by `handover`, so direct commands can be added.
+gripper, go_home) and two halves of a handover, pick_up (-> Held) and place (onto a palm or the
+table), composed by `handover`; sim/arm.py runs the direct commands on the same parts.
 """
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ PRE_GRASP = 0.10                 # approach distance
 LIFT = 0.10
 VEL_LIMIT, ACC_LIMIT = 1.6, 2.5  # rad/s, rad/s^2 for time parameterisation
 HELD_PAD = 0.008                 # planner padding around a carried object
+PUT_DOWN_GAP = 0.006             # a put-down object is released this far above the table
 HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")
 
 
@@ -61,6 +63,17 @@ class HandoverResult:
         return {"item": self.item, "to": self.to, "success": self.success,
                 "distance_m": round(self.distance_m, 4), "sim_s": round(self.sim_s, 3),
                 "wall_s": round(self.wall_s, 3), "perception": self.perception}
+
+
+@dataclass(frozen=True)
+class Held:
+    """An object in the hand, as pick_up left it."""
+    item: str
+    grasp: "Grasp"
+    grip_rel: sapien.Pose      # the object's true pose relative to the TCP on closing (slip check)
+    rel: sapien.Pose           # the perceived box relative to the TCP (planning, placing)
+    extents: tuple[float, float, float]
+    origin: sapien.Pose        # where it was picked up (perceived centre and yaw)
 
 
 @dataclass(frozen=True)
@@ -304,11 +317,31 @@ class HandoverSimulator:
     def close_gripper(self) -> float:
         return self.set_gripper(0.0, steps=100)
 
+    def at(self, qpos: np.ndarray) -> bool:
+        return bool(np.abs(self.table.qpos()[:7] - np.asarray(qpos)[:7]).max() < 0.01)
+
     def go_home(self) -> None:
-        qpos = self.table.qpos()
-        if np.abs(qpos[:7] - HOME_QPOS[:7]).max() < 0.01:
-            return
-        self.move_to_qpos(HOME_QPOS)
+        if not self.at(HOME_QPOS):
+            self.move_to_qpos(HOME_QPOS)
+
+    def carry_to_qpos(self, qpos: np.ndarray, held: Held | None) -> None:
+        """Move the arm to qpos; with an object in the hand the planner keeps it clear too."""
+        if held is not None:
+            self._attach_held(np.array(held.extents) + 2 * HELD_PAD, held.rel)
+        try:
+            self.move_to_qpos(qpos)
+            if held is not None:
+                self._check_held(held.item, held.grip_rel, "the move")
+        finally:
+            self._detach_all()
+
+    def still_holds(self, held: Held) -> bool:
+        """The object is still between the fingers where it was gripped."""
+        try:
+            self._check_held(held.item, held.grip_rel, "")
+        except HandoverFailed:
+            return False
+        return True
 
     # ---- composite: the handover ----------------------------------------------------
     def _ik_ok(self, pose: sapien.Pose) -> bool:
@@ -430,6 +463,135 @@ class HandoverSimulator:
                     out.append((sapien.Pose([px, py, z], _rot_to_quat(rot)), z_axis))
         return out
 
+    def begin(self) -> None:
+        """Before each handover or direct command: a fresh step budget, a seeded planner."""
+        mplib.set_global_seed(int(self.table.seed) * 1009 + 17)
+        self._budget_left = STEP_BUDGET
+
+    def pick_up(self, item: str) -> Held:
+        """Perceive, grasp `item` (one retry with the next grasp) and lift it; raises HandoverFailed."""
+        if item not in self.table.item_names:
+            raise HandoverFailed(f"{item} is not on the table")
+        dets = self.perceive()
+        target = next((d for d in dets if d.name == item), None)
+        if target is None:
+            raise HandoverFailed(f"perception did not find the {item}")
+        for attempt in range(2):
+            self._sync_planning_world(dets, exclude=item)
+            grasp = self._pick(target, skip=attempt)
+            opening = self.close_gripper()
+            if opening >= 0.25 * grasp.width:
+                break
+            missed = f"grasp missed the {item} (fingers closed to {opening * 1000:.0f} mm)"
+            if attempt == 1:
+                raise HandoverFailed(missed)
+            # retry once: back off, look again (the object may have moved), next grasp
+            self.open_gripper()
+            self._back_off()
+            dets = self.perceive()
+            target = next((d for d in dets if d.name == item), None)
+            if target is None or target.centroid[2] < -0.05:
+                raise HandoverFailed(missed)
+        grip_rel = self._relative(item)
+        lift = self.table.tcp_pose()
+        self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
+        self._check_held(item, grip_rel, "lift")
+        obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
+        return Held(item, grasp, grip_rel, lift.inv() * obj_pose, target.extents, obj_pose)
+
+    def place(self, held: Held, candidates: list[tuple[sapien.Pose, np.ndarray]], where: str) -> None:
+        """Carry the held object to the first reachable (TCP pose, approach) candidate, release it,
+        retreat and go home; raises HandoverFailed (the object still in the hand unless it slipped)."""
+        item, rel = held.item, held.rel
+        l, w, h = held.extents
+        # the carry plans around a padded box; the final descent onto the palm uses a
+        # slightly smaller one (it has to come within millimetres of the plate and rims)
+        small = [max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)]
+        big = [l + 2 * HELD_PAD, w + 2 * HELD_PAD, h + 2 * HELD_PAD]
+        self._attach_held(big, rel)
+        placed = False
+        errors = []
+        for place, approach in candidates:
+            pre = sapien.Pose(place.p + [0, 0, 0.08], place.q)
+            self._attach_held(small, rel)
+            ok = self._ik_ok(place)
+            self._attach_held(big, rel)
+            if not (ok and self._ik_ok(pre)):
+                errors.append("no IK")
+                continue
+            try:
+                self.move_to_pose(pre, planning_time=1.5)
+                self._check_held(item, held.grip_rel, "carry")
+                self._attach_held(small, rel)
+                self.move_to_pose(place, screw=True)
+            except HandoverFailed as exc:
+                if "slip" in str(exc) or "fell" in str(exc):
+                    raise
+                errors.append(str(exc))
+                continue
+            placed = True
+            break
+        if not placed:
+            self._detach_all()
+            kind = "unreachable" if all(e == "no IK" for e in errors) else "planning failed"
+            raise HandoverFailed(f"{kind}: cannot bring the {item} to {where} "
+                                 f"({'; '.join(errors[-2:])})")
+        # release gently: open just clear of the object, let it settle, then open fully
+        self.set_gripper(min(FINGER_OPEN, held.grasp.width / 2 + 0.012), steps=150)
+        self.table.step(60)
+        self._spend(60)
+        self._detach_all()
+        self.open_gripper()
+        tcp = self.table.tcp_pose()
+        released = tcp * rel                  # where the robot believes it released the object
+        back = approach
+        try:
+            self.move_to_pose(sapien.Pose(tcp.p - back * 0.10, tcp.q), screw=True)
+        except HandoverFailed:
+            pass
+        # the delivered object is now an obstacle on the way home
+        name = f"obj:{item}"
+        self.planner.planning_world.add_object(_box_object(name, np.array([l, w, h]) / 2 + 0.01, released))
+        self._object_names.append(name)
+        if back[2] > -0.5:   # retreated sideways: also rise before going home
+            try:
+                tcp = self.table.tcp_pose()
+                self.move_to_pose(sapien.Pose(tcp.p + [0, 0, 0.08], tcp.q), screw=True)
+            except HandoverFailed:
+                pass
+        self.go_home()
+
+    def recover(self) -> None:
+        """After a failure: let go of anything attached, open, rise and go home (best effort)."""
+        self._detach_all()
+        try:
+            self.open_gripper()
+            self._back_off()
+        except HandoverFailed:
+            pass
+
+    def palm_candidates(self, held: Held, to: str) -> list[tuple[sapien.Pose, np.ndarray]]:
+        return self._place_candidates(held.grasp, self.table.user(to), held.extents, held.rel)
+
+    def table_candidates(self, held: Held, xy: tuple[float, float]) -> list[tuple[sapien.Pose, np.ndarray]]:
+        """(TCP pose, approach) that stand the held object upright on the table at xy, its yaw
+        as now first, then turned about the vertical. The hand turns to undo the few degrees
+        the object has pivoted between the fingers (its in-hand pose, as the fingers feel it):
+        a tall cylinder set down 2 degrees off vertical topples."""
+        centre = np.array([xy[0], xy[1], held.extents[2] / 2 + PUT_DOWN_GAP])
+        in_hand = self._relative(held.item)
+        in_rot = in_hand.to_transformation_matrix()[:3, :3]
+        now = self.table.object_pose(held.item).to_transformation_matrix()[:3, :3]
+        yaw = math.atan2(now[1, 0], now[0, 0])
+        out = []
+        for turn in (0.0, math.pi, math.pi / 2, -math.pi / 2):
+            c, s = math.cos(yaw + turn), math.sin(yaw + turn)
+            upright = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+            rot = upright @ in_rot.T
+            tcp = centre - rot @ np.array(in_hand.p, dtype=float)
+            out.append((sapien.Pose(tcp, _rot_to_quat(rot)), rot[:, 2]))
+        return out
+
     def handover(self, item: str, to: str, render_dir: Path | None = None) -> HandoverResult:
         """Grasp `item` and hand it to user `to`. Never raises for physical failures."""
         t0 = time.perf_counter()
@@ -438,111 +600,18 @@ class HandoverSimulator:
             raise UnknownName(f"unknown item: {item!r}")
         if to not in self.users:
             raise UnknownName(f"unknown user: {to!r} (users: {', '.join(self.users)})")
-        mplib.set_global_seed(int(self.table.seed) * 1009 + 17)
-        self._budget_left = STEP_BUDGET
+        self.begin()
         snaps: list[str] = []
         if render_dir is not None and self.table.camera is not None:
             snaps.append(str(self.table.camera.save_png(Path(render_dir) / f"before_{item.replace(' ', '_')}_to_{to}.png")))
         reason, grasp_kind = "", ""
-        attached = False
         try:
-            if item not in self.table.item_names:
-                raise HandoverFailed(f"{item} is not on the table")
-            dets = self.perceive()
-            target = next((d for d in dets if d.name == item), None)
-            if target is None:
-                raise HandoverFailed(f"perception did not find the {item}")
-            for attempt in range(2):
-                self._sync_planning_world(dets, exclude=item)
-                grasp = self._pick(target, skip=attempt)
-                grasp_kind = grasp.kind
-                opening = self.close_gripper()
-                if opening >= 0.25 * grasp.width:
-                    break
-                missed = f"grasp missed the {item} (fingers closed to {opening * 1000:.0f} mm)"
-                if attempt == 1:
-                    raise HandoverFailed(missed)
-                # retry once: back off, look again (the object may have moved), next grasp
-                self.open_gripper()
-                self._back_off()
-                dets = self.perceive()
-                target = next((d for d in dets if d.name == item), None)
-                if target is None or target.centroid[2] < -0.05:
-                    raise HandoverFailed(missed)
-            grip_rel = self._relative(item)
-            lift = self.table.tcp_pose()
-            self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
-            self._check_held(item, grip_rel, "lift")
-            l, w, h = target.extents
-            obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
-            rel = (lift.inv() * obj_pose)
-            # the carry plans around a padded box; the final descent onto the palm uses a
-            # slightly smaller one (it has to come within millimetres of the plate and rims)
-            small = [max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)]
-            big = [l + 2 * HELD_PAD, w + 2 * HELD_PAD, h + 2 * HELD_PAD]
-            self._attach_held(big, rel)
-            attached = True
-            user = self.table.user(to)
-            placed = False
-            errors = []
-            for place, approach in self._place_candidates(grasp, user, target.extents, rel):
-                pre = sapien.Pose(place.p + [0, 0, 0.08], place.q)
-                self._attach_held(small, rel)
-                ok = self._ik_ok(place)
-                self._attach_held(big, rel)
-                if not (ok and self._ik_ok(pre)):
-                    errors.append("no IK")
-                    continue
-                try:
-                    self.move_to_pose(pre, planning_time=1.5)
-                    self._check_held(item, grip_rel, "carry")
-                    self._attach_held(small, rel)
-                    self.move_to_pose(place, screw=True)
-                except HandoverFailed as exc:
-                    if "slip" in str(exc) or "fell" in str(exc):
-                        raise
-                    errors.append(str(exc))
-                    continue
-                placed = True
-                break
-            if not placed:
-                kind = "unreachable" if all(e == "no IK" for e in errors) else "planning failed"
-                raise HandoverFailed(f"{kind}: cannot bring the {item} to {to}'s palm "
-                                     f"({'; '.join(errors[-2:])})")
-            # release gently: open just clear of the object, let it settle, then open fully
-            self.set_gripper(min(FINGER_OPEN, grasp.width / 2 + 0.012), steps=150)
-            self.table.step(60)
-            self._spend(60)
-            self._detach_all()
-            attached = False
-            self.open_gripper()
-            tcp = self.table.tcp_pose()
-            held = tcp * rel                  # where the robot believes it released the object
-            back = approach
-            try:
-                self.move_to_pose(sapien.Pose(tcp.p - back * 0.10, tcp.q), screw=True)
-            except HandoverFailed:
-                pass
-            # the delivered object is now an obstacle on the way home
-            name = f"obj:{item}"
-            self.planner.planning_world.add_object(_box_object(name, np.array([l, w, h]) / 2 + 0.01, held))
-            self._object_names.append(name)
-            if back[2] > -0.5:   # retreated sideways: also rise before going home
-                try:
-                    tcp = self.table.tcp_pose()
-                    self.move_to_pose(sapien.Pose(tcp.p + [0, 0, 0.08], tcp.q), screw=True)
-                except HandoverFailed:
-                    pass
-            self.go_home()
+            held = self.pick_up(item)
+            grasp_kind = held.grasp.kind
+            self.place(held, self.palm_candidates(held, to), f"{to}'s palm")
         except HandoverFailed as exc:
             reason = str(exc)
-            if attached:
-                self._detach_all()
-            try:
-                self.open_gripper()
-                self._back_off()
-            except HandoverFailed:
-                pass
+            self.recover()
         # let things come to rest, bounded
         self.table.step(120)
         distance = self.table.distance_to_palm(item, to) if item in self.table.item_names else float("inf")

@@ -112,6 +112,16 @@ def user_layout(names: tuple[str, ...] | list[str]) -> tuple[User, ...]:
     return tuple(users)
 
 
+def body_xy(user: User) -> tuple[float, float]:
+    """Where a user's body stands: just past the table edge, facing the robot."""
+    c, s = math.cos(user.angle), math.sin(user.angle)
+    bx, by = (PALM_RADIUS + 0.40) * c, (PALM_RADIUS + 0.40) * s
+    scale = 1.0  # keep the body outside the table top
+    while TABLE_X[0] < bx * scale < TABLE_X[1] and TABLE_Y[0] < by * scale < TABLE_Y[1]:
+        scale += 0.05
+    return bx * scale + 0.12 * c, by * scale + 0.12 * s
+
+
 def footprint(item: Item) -> tuple[float, float]:
     """Horizontal (length, width) of an item's proxy."""
     length, width, _ = item.size
@@ -257,17 +267,9 @@ class TableScene:
             ("table", np.array([hx, hy, TABLE_THICK / 2]), sapien.Pose([cx, cy, -TABLE_THICK / 2]))]
         self.palms: dict[str, sapien.Entity] = {}
         for user in self.users:
-            c, s = math.cos(user.angle), math.sin(user.angle)
             yaw = user.angle
             px, py, pz = user.palm
-            # body: standing just past the table edge, facing the robot
-            body_r = max(PALM_RADIUS + 0.40, 0.0)
-            bx, by = body_r * c, body_r * s
-            # keep the body outside the table top
-            scale = 1.0
-            while TABLE_X[0] < bx * scale < TABLE_X[1] and TABLE_Y[0] < by * scale < TABLE_Y[1]:
-                scale += 0.05
-            bx, by = bx * scale + 0.12 * c, by * scale + 0.12 * s
+            bx, by = body_xy(user)
             body_half = np.array([0.11, 0.20, 0.80])
             body_pose = sapien.Pose([bx, by, FLOOR_Z + 0.80], _quat_z(yaw))
             self._box(f"{user.name}_body", body_half, body_pose, [0.35, 0.38, 0.55])

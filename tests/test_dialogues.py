@@ -23,7 +23,7 @@ def _case(dialogue):
     return pytest.param(dialogue, marks=marks, id=dialogue.id)
 
 
-@pytest.mark.parametrize("dialogue", [_case(d) for d in DIALOGUES])
+@pytest.mark.parametrize("dialogue", [_case(d) for d in DIALOGUES if not d.sim])  # sim: test_commands
 def test_dialogue(dialogue):
     result = run_dialogue(dialogue)
     assert result.passed, result.explain()

@@ -126,11 +126,11 @@
     - user: yes
       expect: {hands_over: apple}
 
-- name: unsupported-command
+- name: command-between-requests
   scene: [apple, cup, book]
   turns:
     - user: go back to your home position
-      expect: {action: unsupported}
+      expect: {action: arm, says: "home position"}
     - user: give me the cup
       expect: {proposes: cup}
 
