@@ -73,22 +73,23 @@ EPISODE_GAPS = tuple(round(g, 2) for g in np.linspace(0.0, 1.0, 11))
 
 def calibrate_choice_gap(episodes, model, advance=lambda: None) -> tuple[float, list[DialogueTradeOff]]:
     """The gap from simulated dialogues, where each person wants one particular object (the
-    labelled requests accept any suitable one, so there a question rarely pays): fewest proposals,
-    each question costing QUESTION_COST."""
+    labelled requests accept any suitable one, so there a question rarely pays), each question
+    costing QUESTION_COST proposals."""
     from agent.simulate import run_episode, summarise
 
-    table, costs = [], []
+    table = []
     for gap in EPISODE_GAPS:
-        results = [run_episode(e, model=model, choice_gap=gap) for e in episodes]
-        summary = summarise(results)
+        summary = summarise([run_episode(e, model=model, choice_gap=gap) for e in episodes])
         advance()
         table.append(DialogueTradeOff(gap, summary.mean_proposals, summary.mean_questions))
-        costs.append(np.array([r.proposals + QUESTION_COST * r.questions for r in results]))
-    means = [c.mean() for c in costs]
-    best = costs[int(np.argmin(means))]
-    # the one-standard-error rule: the fewest questions that are not measurably worse than the best
-    margin = best.std(ddof=1) / np.sqrt(len(best)) if len(best) > 1 else 0.0
-    chosen = next(t for t, m in zip(table, means) if m <= best.mean() + margin)
+    # widen the gap while each step's extra questions pay for themselves in proposals saved:
+    # stopping at the first step that does not keeps the choice clear of the noisy flat tail
+    chosen = table[0]
+    for wider in table[1:]:
+        saved = chosen.mean_proposals - wider.mean_proposals
+        if saved < QUESTION_COST * (wider.question_rate - chosen.question_rate):
+            break
+        chosen = wider
     return chosen.gap, table
 
 
