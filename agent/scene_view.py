@@ -80,14 +80,27 @@ def perceived_view(objects, users: tuple[str, ...]) -> SceneView:
     return SceneView(tuple(objects), _shoulders(tuple(users)))
 
 
-@lru_cache(maxsize=64)
 def layout_view(scene: tuple[str, ...], users: tuple[str, ...], seed: int = 0) -> SceneView:
-    """The view of the layout the simulator would build for this scene and seed."""
+    """The view of the layout the simulator would build for this scene and seed; RuntimeError
+    when the sampler cannot place every object."""
+    view = _layout_view(scene, users, seed)
+    if isinstance(view, str):
+        raise RuntimeError(view)
+    return view
+
+
+@lru_cache(maxsize=64)
+def _layout_view(scene: tuple[str, ...], users: tuple[str, ...], seed: int) -> SceneView | str:
+    """The view, or why there is none: a failed layout takes seconds, so it is remembered too."""
     from sim.scene import ObjectTruth, sample_layout, user_layout
 
     catalog = load_catalog()
     items = [catalog.item(name) for name in scene]
+    try:
+        places = sample_layout(items, seed, user_layout(users))
+    except RuntimeError as exc:
+        return str(exc)
     truths = [ObjectTruth(item.name, -1, (place.xy[0], place.xy[1], item.size[2] / 2), item.size,
                           place.yaw, item.rgb, item.colour, item.shape)
-              for item, place in zip(items, sample_layout(items, seed, user_layout(users)))]
+              for item, place in zip(items, places)]
     return SceneView(tuple(from_ground_truth(truths)), _shoulders(tuple(users)))
