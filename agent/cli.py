@@ -8,6 +8,8 @@ from pathlib import Path
 
 from agent.cases import InputError
 
+MAX_DRAWS = 1000  # eval --draws: noise draws per pointing case
+
 
 def _version() -> str:
     try:
@@ -25,6 +27,8 @@ def _eval(args) -> int:
     from agent.models import attribute_model, ranker
     from agent.tables import eval_table
 
+    if not 1 <= args.draws <= MAX_DRAWS:
+        raise InputError(f"--draws must be from 1 to {MAX_DRAWS}")
     cases = eval_cases(Path(args.corpus))
     model, words = ranker(), attribute_model()
     with Progress(transient=True, disable=args.quiet) as progress:
@@ -43,7 +47,7 @@ def _modes(args, analyses, weights) -> int:
 
     from agent import modes
 
-    prepared = modes.prepare(analyses, weights)
+    prepared = modes.prepare(analyses, weights, args.draws)
     if not prepared:
         raise InputError(f"{args.corpus}: no line has a 'gesture': --modes and --calibrate need them")
     console = Console(width=max(Console().width, 150))  # twelve columns of numbers
@@ -141,6 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
                     help="lines with a gesture: top-1 and MRR of language only, gesture only and both, per noise level")
     ev.add_argument("--calibrate", action="store_true",
                     help="lines with a gesture: search the gesture width and fusion floor (on a tuning split)")
+    ev.add_argument("--draws", type=int, default=1,
+                    help="with --modes/--calibrate: point every case N times with fresh noise and average")
     ev.set_defaults(handler=_eval)
 
     dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")

@@ -131,7 +131,9 @@ class DialogueManager:
             return self._propose(request.rejecting(request.offered))
         request = replace(request, target=u.target or request.target)
         if u.item:
-            chosen = self._chosen(u, request)
+            # a "no, ..." turns a single offer down even when it names it ("no, to catch the ball")
+            turned_down = u.kind is Kind.NO_INFO and len(request.offered) == 1
+            chosen = None if turned_down else self._chosen(u, request)
             if chosen is not None:  # "the banana" to "apple or banana?"; "yes, the bottle"
                 return self._accept(request, chosen)
         elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"

@@ -5,11 +5,15 @@ per-object likelihood, and their fusion (grounding.fusion). Top-1 counts a tie f
 fractionally (an utterance that says nothing about the item is right 1 time in n), and MRR
 takes the expected item's rank. Peak F1 is Matuszek's per-object view: every object of every
 case is one decision "is it meant?", made by a cutoff on its score (r_o, h'_o or the fused
-probability), and the cutoff that gives the best F1 is taken. `calibrate` searches the gesture
-width and the fusion floor for the best fused top-1 on a tuning split.
+probability), and the cutoff that gives the best F1 is taken. With draws > 1 every case is
+pointed again with fresh noise (draw 0 is the case's own ray) and the numbers are expectations
+over the draws: one draw of 40 cases moves top-1 by several points. `calibrate` searches the
+gesture width (a base and a share of the ray's stated error) and the fusion floor for the best
+fused top-1 on a tuning split.
 """
 from __future__ import annotations
 
+import zlib
 from dataclasses import dataclass
 from itertools import product
 
@@ -17,83 +21,106 @@ import numpy as np
 from rich.table import Table
 
 from agent.evaluate import Analysis, language_ranking
-from grounding.fusion import EPSILON, Evidence, fuse
-from grounding.gesture import WIDTH_DEG, likelihood
+from grounding.fusion import EPSILON, floored_sum
+from grounding.gesture import WIDTH, Pointing, Width, likelihood
 from grounding.ranking import Ranking
 
 MODES = ("language", "gesture", "combined")
-WIDTHS_DEG = (2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0)
+BASES_DEG = (2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0)
+SCALES = (0.0, 0.5, 0.71, 1.0, 1.5, 2.0)
 EPSILONS = (0.01, 0.02, 0.05, 0.1, 0.2, 0.3)
 
 
 @dataclass(frozen=True)
 class Prepared:
-    """A case's language ranking and the angle from its pointing ray to each candidate."""
+    """A case's language ranking and the angle from each pointing ray (draws x candidates)."""
     analysis: Analysis
     language: Ranking
-    angles: np.ndarray   # over language.items
+    angles: np.ndarray   # row 0: the case's own ray; columns: language.items
 
     @property
     def noise(self) -> float:
         return self.analysis.case.gesture.noise_deg
 
 
-def prepare(analyses: list[Analysis], weights: np.ndarray) -> list[Prepared]:
+def _rays(analysis: Analysis, draws: int) -> list[Pointing]:
+    """The case's ray, then draws - 1 more of the same gesture, each seeded by the case id and draw."""
+    from agent.scene_view import layout_view
+
+    case = analysis.case
+    view = layout_view(case.scene, case.users, case.seed)
+    seed = zlib.crc32(case.id.encode())
+    return [analysis.pointing, *(view.point(case.speaker, case.gesture, np.random.default_rng([seed, i]))
+                                 for i in range(1, draws))]
+
+
+def prepare(analyses: list[Analysis], weights: np.ndarray, draws: int = 1) -> list[Prepared]:
     out = []
     for analysis in analyses:
         if analysis.pointing is None:
             continue
         language = language_ranking(analysis, weights)
         where = {o.name: o.centroid for o in analysis.seen}
-        out.append(Prepared(analysis, language,
-                            analysis.pointing.angles(np.array([where[n] for n in language.items]))))
+        points = np.array([where[n] for n in language.items])
+        out.append(Prepared(analysis, language, np.array([ray.angles(points) for ray in _rays(analysis, draws)])))
     return out
 
 
-def _credit(items: tuple[str, ...], values: np.ndarray, expected: tuple[str, ...]) -> tuple[float, float]:
-    """(top-1, reciprocal rank) of the expected items, ties broken at random (their expectation)."""
-    wanted = np.array([name in expected for name in items])
+def _credit(values: np.ndarray, wanted: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per row (draw) of values: (top-1, reciprocal rank) of the wanted columns, ties broken at
+    random (their expectation)."""
     if not wanted.any():
-        return 0.0, 0.0
-    top = np.isclose(values, values.max(), rtol=1e-9, atol=1e-12)
-    best = values[wanted].max()
+        return np.zeros(len(values)), np.zeros(len(values))
+    top = np.isclose(values, values.max(axis=1, keepdims=True), rtol=1e-9, atol=1e-12)
+    best = np.where(wanted, values, -np.inf).max(axis=1, keepdims=True)
     tied = np.isclose(values, best, rtol=1e-9, atol=1e-12)
-    ahead = int(((values > best) & ~tied).sum())
-    positions = np.arange(ahead + 1, ahead + 1 + int((tied & ~wanted).sum()) + 1)
-    return float((top & wanted).sum() / top.sum()), float(np.mean(1.0 / positions))
+    ahead = ((values > best) & ~tied).sum(axis=1)
+    others = (tied & ~wanted).sum(axis=1)
+    # the mean of 1/p over the tied positions ahead + 1 .. ahead + 1 + others
+    harmonic = np.concatenate([[0.0], np.cumsum(1.0 / np.arange(1, values.shape[1] + 1))])
+    return (top & wanted).sum(axis=1) / top.sum(axis=1), (harmonic[ahead + others + 1] - harmonic[ahead]) / (others + 1)
 
 
 @dataclass(frozen=True)
 class Scored:
-    top1: float
+    top1: float           # the mean over draws
     rr: float
-    values: np.ndarray    # the mode's score of each candidate
-    wanted: np.ndarray    # which candidates are expected
+    values: np.ndarray    # the mode's score of each candidate, per draw
+    wanted: np.ndarray    # which candidates are expected, per draw
 
 
-def _scored(items: tuple[str, ...], values: np.ndarray, expected: tuple[str, ...]) -> Scored:
-    return Scored(*_credit(items, values, expected), values, np.array([n in expected for n in items]))
+def _scored(values: np.ndarray, wanted: np.ndarray) -> Scored:
+    top1, rr = _credit(values, wanted)
+    return Scored(float(top1.mean()), float(rr.mean()), values, np.broadcast_to(wanted, values.shape))
 
 
-def results(cases: list[Prepared], width_deg: float = WIDTH_DEG,
-            epsilon: float = EPSILON) -> dict[str, list[Scored]]:
+def _fused(case: Prepared, width: Width, epsilon: float) -> tuple[np.ndarray, np.ndarray]:
+    """(the gesture's likelihoods, the fused probabilities), per draw and candidate."""
+    h = likelihood(case.angles, width.of(case.noise))
+    k = floored_sum(np.array(case.language.probabilities), [h], epsilon)
+    return h, k / k.sum(axis=1, keepdims=True)
+
+
+def _wanted(case: Prepared) -> np.ndarray:
+    return np.array([name in case.analysis.case.expected for name in case.language.items])
+
+
+def results(cases: list[Prepared], width: Width = WIDTH, epsilon: float = EPSILON) -> dict[str, list[Scored]]:
     """Per mode, per case: top-1, reciprocal rank and the per-object scores."""
     out: dict[str, list[Scored]] = {mode: [] for mode in MODES}
     for case in cases:
-        expected = case.analysis.case.expected
-        items = case.language.items
-        h = likelihood(case.angles, width_deg)
-        fused = fuse(case.language, [Evidence("gesture", items, tuple(h))], epsilon)
-        out["language"].append(_scored(items, np.array(case.language.probabilities), expected))
-        out["gesture"].append(_scored(items, np.maximum(h, epsilon), expected))
-        out["combined"].append(_scored(fused.items, np.array(fused.probabilities), expected))
+        wanted = _wanted(case)
+        h, fused = _fused(case, width, epsilon)
+        out["language"].append(_scored(np.broadcast_to(np.array(case.language.probabilities), h.shape), wanted))
+        out["gesture"].append(_scored(np.maximum(h, epsilon), wanted))
+        out["combined"].append(_scored(fused, wanted))
     return out
 
 
 def peak_f1(scored: list[Scored]) -> float:
     """The best F1 of "object meant" over every cutoff on the objects' scores."""
-    values = np.concatenate([s.values for s in scored])
-    wanted = np.concatenate([s.wanted for s in scored])
+    values = np.concatenate([s.values.ravel() for s in scored])
+    wanted = np.concatenate([s.wanted.ravel() for s in scored])
     order = np.argsort(-values, kind="stable")
     hits = np.cumsum(wanted[order])
     precision, recall = hits / np.arange(1, len(order) + 1), hits / max(int(wanted.sum()), 1)
@@ -101,14 +128,15 @@ def peak_f1(scored: list[Scored]) -> float:
     return float(f1.max())
 
 
-def modes_table(cases: list[Prepared], title: str, width_deg: float = WIDTH_DEG,
-                epsilon: float = EPSILON) -> Table:
+def modes_table(cases: list[Prepared], title: str, width: Width = WIDTH, epsilon: float = EPSILON) -> Table:
     """Rows: each noise level (all cases, then by utterance type); columns: top-1 and MRR per mode."""
-    table = Table(title=f"{title} (gesture width {width_deg:g}°, floor ε {epsilon:g})")
+    draws = cases[0].angles.shape[0] if cases else 1
+    over = f", mean of {draws} noise draws" if draws > 1 else ""
+    table = Table(title=f"{title} (gesture width {width}, floor ε {epsilon:g}{over})")
     for column in ("noise", "type", "n", *(f"{m} top-1" for m in MODES), *(f"{m} MRR" for m in MODES),
                    *(f"{m} peak F1" for m in MODES)):
         table.add_column(column, justify="left" if column in {"noise", "type"} else "right")
-    scored = results(cases, width_deg, epsilon)
+    scored = results(cases, width, epsilon)
     types = sorted({c.analysis.case.type or "untyped" for c in cases})
     for noise in sorted({c.noise for c in cases}):
         for kind in ("all", *types):
@@ -125,17 +153,18 @@ def modes_table(cases: list[Prepared], title: str, width_deg: float = WIDTH_DEG,
     return table
 
 
-def calibrate(cases: list[Prepared]) -> tuple[float, float, Table]:
-    """The (width, epsilon) with the best fused top-1 over every case (MRR breaks ties)."""
+def calibrate(cases: list[Prepared]) -> tuple[Width, float, Table]:
+    """The (width, epsilon) with the best fused top-1 over every case (MRR breaks ties, then the
+    narrower base, the smaller noise scale and the smaller floor)."""
     grid = []
-    for width, epsilon in product(WIDTHS_DEG, EPSILONS):
-        combined = results(cases, width, epsilon)["combined"]
-        grid.append((float(np.mean([s.top1 for s in combined])), float(np.mean([s.rr for s in combined])),
-                     width, epsilon))
-    grid.sort(key=lambda row: (-row[0], -row[1], row[2], row[3]))
+    for base, scale, epsilon in product(BASES_DEG, SCALES, EPSILONS):
+        credit = [_credit(_fused(c, Width(base, scale), epsilon)[1], _wanted(c)) for c in cases]
+        grid.append((float(np.mean([t.mean() for t, _ in credit])), float(np.mean([r.mean() for _, r in credit])),
+                     base, scale, epsilon))
+    grid.sort(key=lambda row: (-round(row[0], 9), -round(row[1], 9), row[2], row[3], row[4]))
     table = Table(title="calibration: fused top-1 over the tuning split (best 10)")
-    for column in ("width (deg)", "floor ε", "top-1", "MRR"):
+    for column in ("width", "floor ε", "top-1", "MRR"):
         table.add_column(column, justify="right")
-    for top1, mrr, width, epsilon in grid[:10]:
-        table.add_row(f"{width:g}", f"{epsilon:g}", f"{top1:.3f}", f"{mrr:.3f}")
-    return grid[0][2], grid[0][3], table
+    for top1, mrr, base, scale, epsilon in grid[:10]:
+        table.add_row(str(Width(base, scale)), f"{epsilon:g}", f"{top1:.3f}", f"{mrr:.3f}")
+    return Width(grid[0][2], grid[0][3]), grid[0][4], table

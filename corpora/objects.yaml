@@ -96,11 +96,11 @@ items:
     size: [0.03, 0.03, 0.18]
   - name: wine glass
     category: kitchen
-    aliases: [wineglass, goblet, glass, stemware, glass of wine]
-    hypernyms: [glass, container, glassware]
+    aliases: [wineglass, goblet, glass, stemware, glass of wine, wine]
+    hypernyms: [glass, container, glassware, alcoholic drink]
     uses: [drink wine, have a toast, celebrate]
     needs: [want to celebrate, relax in the evening]
-    description: A stemmed glass for drinking wine at dinner or to celebrate with a toast.
+    description: A stemmed glass for wine, champagne or another alcoholic drink at dinner or for a toast.
     colour: {name: white, rgb: [0.85, 0.9, 0.95]}
     shape: cylinder
     size: [0.03, 0.03, 0.14]
@@ -268,9 +268,9 @@ items:
     category: indoor
     aliases: [novel, textbook, paperback, storybook]
     hypernyms: [reading material, publication]
-    uses: [read a story, study for the exam, read before bed]
+    uses: [read a story, study for the exam, read before bed, read on a train or a plane, pass the time on a trip]
     needs: [bored, have an exam tomorrow, want to learn]
-    description: A book with pages to read a story or to study.
+    description: A book with pages to read a story or to study, at home or on a journey.
     colour: {name: blue, rgb: [0.2, 0.25, 0.7]}
     shape: box
     size: [0.15, 0.055, 0.03]

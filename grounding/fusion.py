@@ -34,6 +34,14 @@ class Evidence:
         return np.array([by_name.get(name, 0.0) for name in names])
 
 
+def floored_sum(language: np.ndarray, others: Sequence[np.ndarray], epsilon: float = EPSILON) -> np.ndarray:
+    """k = max(r, eps) + sum of max(h, eps) (Eq. 9-10), elementwise: rows may be cases or draws."""
+    k = np.maximum(language, epsilon)
+    for h in others:
+        k = k + np.maximum(h, epsilon)
+    return k
+
+
 def fuse(language: Ranking, evidence: Sequence[Evidence], epsilon: float = EPSILON) -> Ranking:
     """k_o = max(r_o, eps) + sum over the other modalities of max(h_o, eps), best first.
 
@@ -45,9 +53,7 @@ def fuse(language: Ranking, evidence: Sequence[Evidence], epsilon: float = EPSIL
     if not evidence or not language.items:
         return language
     names = language.items
-    k = np.maximum(np.array(language.probabilities), epsilon)
-    for source in evidence:
-        k = k + np.maximum(source.of(names), epsilon)
+    k = floored_sum(np.array(language.probabilities), [source.of(names) for source in evidence], epsilon)
     q = k / k.sum()
     scores = np.array(language.scores)
     offset = scores.max() + np.log(np.exp(scores - scores.max()).sum())

@@ -6,8 +6,10 @@ direction carries the angular error. An object's probability of being the one po
 off as a Gaussian in the angle between the ray and the direction to the object's centre, the
 angle whose sine is Kulecki's Eq. 1 distance over the distance to the object (an angle, not a
 distance, because pointing errors are angular: a far object lies further from the ray than a
-near one for the same error). The pointed spot on the table is the ray-plane intersection of
-Eq. 2-5. People's positions are passed in (grounding never imports the simulator).
+near one for the same error). The Gaussian is as wide as the ray is uncertain: a tracker states
+its angular error, and a fixed width would trust a 10-degree ray as much as an exact one. The
+pointed spot on the table is the ray-plane intersection of Eq. 2-5. People's positions are
+passed in (grounding never imports the simulator).
 """
 from __future__ import annotations
 
@@ -22,12 +24,26 @@ from grounding.perception import DetectedObject
 
 ARM_LENGTH = 0.62  # shoulder to fingertip, metres
 HAND_NOISE_M = 0.01  # where the hand is seen (a hand tracker's landmark error), per axis
-# The Gaussian's width: calibrated with fusion.EPSILON on corpora/dev/gesture_tune.jsonl
-# (`handover eval corpora/dev/gesture_tune.jsonl --calibrate`: best fused top-1 over 0, 5 and 10
-# degrees of noise; 10 and 12 tie, 8 is 0.005 lower).
-WIDTH_DEG = 10.0
-
 Vector = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Width:
+    """The likelihood's width for a ray: hypot(base, scale * the ray's stated error), degrees."""
+    base_deg: float
+    scale: float = 0.0  # 0: one width whatever the ray's error
+
+    def of(self, noise_deg: float) -> float:
+        return math.hypot(self.base_deg, self.scale * noise_deg)
+
+    def __str__(self) -> str:
+        return f"{self.base_deg:g}°" if self.scale == 0 else f"√({self.base_deg:g}² + ({self.scale:g}·noise)²)°"
+
+
+# Calibrated with fusion.EPSILON on corpora/dev/gesture_tune.jsonl (`handover eval
+# corpora/dev/gesture_tune.jsonl --calibrate --draws 20`: best expected fused top-1 over 0, 5 and
+# 10 degrees of noise, 0.927; the base is flat from 2 to 6; the old fixed 10 degrees: 0.921).
+WIDTH = Width(5.0, 1.5)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -41,6 +57,7 @@ def _unit(v: np.ndarray) -> np.ndarray:
 class Pointing:
     origin: Vector     # the fingertip
     direction: Vector  # unit vector along the finger
+    noise_deg: float = 0.0  # the direction's stated root-mean-square error (the tracker's)
 
     def offsets(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(distance along the ray, distance from the ray: Eq. 1) of each point (N x 3)."""
@@ -81,19 +98,18 @@ def point_towards(shoulder: Sequence[float], target: Sequence[float], noise_deg:
     angle = math.hypot(a, b)
     if angle > 0:
         d = math.cos(angle) * d + math.sin(angle) * (a * u + b * v) / angle
-    return Pointing(tuple(float(x) for x in o), tuple(float(x) for x in _unit(d)))
+    return Pointing(tuple(float(x) for x in o), tuple(float(x) for x in _unit(d)), float(noise_deg))
 
 
-def likelihood(angles: np.ndarray, width_deg: float = WIDTH_DEG) -> np.ndarray:
-    """Per object, how well the ray fits pointing at it: 1 on the ray, exp(-1/2) at one width."""
-    return np.exp(-0.5 * (np.asarray(angles) / math.radians(width_deg)) ** 2)
+def likelihood(angles: np.ndarray, width: float) -> np.ndarray:
+    """Per object, how well the ray fits pointing at it: 1 on the ray, exp(-1/2) at one width (degrees)."""
+    return np.exp(-0.5 * (np.asarray(angles) / math.radians(width)) ** 2)
 
 
-def pointed(pointing: Pointing, objects: Sequence[DetectedObject],
-            width_deg: float = WIDTH_DEG) -> Evidence:
+def pointed(pointing: Pointing, objects: Sequence[DetectedObject]) -> Evidence:
     """The gesture's evidence: each perceived object's probability of being the one pointed at."""
     if not objects:
         return Evidence("gesture", (), ())
     angles = pointing.angles(np.array([o.centroid for o in objects]))
     return Evidence("gesture", tuple(o.name for o in objects),
-                    tuple(float(h) for h in likelihood(angles, width_deg)))
+                    tuple(float(h) for h in likelihood(angles, WIDTH.of(pointing.noise_deg))))

@@ -12,7 +12,7 @@ from agent.dialogues import load_file, run_dialogue
 from agent.manager import new_manager
 from agent.scene_view import GestureSpec, layout_view
 from grounding.fusion import Evidence, fuse
-from grounding.gesture import Pointing, point_towards, pointed
+from grounding.gesture import WIDTH, Pointing, point_towards, pointed
 from grounding.ranking import rank
 
 SCENE = ("apple", "banana", "orange", "cup", "bottle", "book")
@@ -46,6 +46,20 @@ def test_noise_is_seeded_and_about_as_large_as_asked():
     assert 4.5 < math.sqrt(np.mean(errors ** 2)) < 5.5
     again = point_towards(shoulder, target, 5.0, np.random.default_rng(7))
     assert again == point_towards(shoulder, target, 5.0, np.random.default_rng(7))
+
+
+def test_a_ray_states_its_error_and_an_uncertain_ray_spreads_its_evidence():
+    view = layout_view(SCENE, USERS)
+    exact = view.point("host", GestureSpec(point_at="cup"), np.random.default_rng(0))
+    assert exact.noise_deg == 0.0
+    # the same ray, stated to be 10 degrees uncertain: the objects beside the cup gain, the cup
+    # stays first, and every neighbour's share grows (no fixed width trusts both rays alike)
+    shaky = Pointing(exact.origin, exact.direction, 10.0)
+    sharp, wide = pointed(exact, view.objects), pointed(shaky, view.objects)
+    assert sharp.items[int(np.argmax(sharp.probabilities))] == "cup" == wide.items[int(np.argmax(wide.probabilities))]
+    others = [i for i, name in enumerate(sharp.items) if name != "cup"]
+    assert all(wide.probabilities[i] > sharp.probabilities[i] for i in others)
+    assert WIDTH.of(10.0) > WIDTH.of(5.0) > WIDTH.of(0.0) > 0
 
 
 def test_pointing_without_noise_picks_each_object_of_a_layout():
@@ -150,6 +164,33 @@ def test_eval_modes_on_a_small_set(tmp_path, capsys):
     assert "language / gesture / combined" in out
     row = next(line for line in out.splitlines() if line.strip().startswith("│ 0°") and "all" in line)
     assert "1.000" in row  # exact pointing at noise 0: gesture and combined are right
+
+
+def test_ties_and_draws_are_credited_in_expectation():
+    from agent.modes import _credit
+
+    values = np.array([[0.5, 0.5, 0.1],    # the wanted item ties for first with one other
+                       [0.2, 0.7, 0.1],    # second
+                       [0.9, 0.05, 0.05]])  # first
+    top1, rr = _credit(values, np.array([True, False, False]))
+    assert top1 == pytest.approx([0.5, 0.0, 1.0])
+    assert rr == pytest.approx([(1 + 1 / 2) / 2, 1 / 2, 1.0])
+
+
+def test_eval_draws_average_fresh_noise(tmp_path, capsys):
+    lines = [{"id": f"c{noise}", "text": "give me this", "scene": list(SCENE), "expected": ["cup"],
+              "type": "deictic", "gesture": {"point_at": "cup", "noise_deg": noise}} for noise in (0, 30)]
+    path = tmp_path / "g.jsonl"
+    path.write_text("".join(json.dumps(line) + "\n" for line in lines))
+    assert main(["eval", str(path), "--quiet", "--modes", "--draws", "40"]) == 0
+    out = capsys.readouterr().out
+    assert "mean of 40 noise draws" in out
+    rows = {line.split("│")[1].strip(): line for line in out.splitlines() if "deictic" in line and "│" in line}
+    assert "1.000" in rows["0°"]
+    gesture = float(rows["30°"].split("│")[5])  # 30 degrees of noise on 40 draws: sometimes right, often not
+    assert 0.05 < gesture < 0.95
+    assert main(["eval", str(path), "--quiet", "--modes", "--draws", "0"]) == 2
+    assert "--draws must be from 1" in capsys.readouterr().err
 
 
 def test_dialogue_files_validate_pointing(tmp_path):

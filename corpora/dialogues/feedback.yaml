@@ -139,7 +139,6 @@
       expect: {hands_over: scissors}
 
 - name: two-rounds-of-information
-  known_failure: "MiniLM puts 'alcohol' nearer the bottle ('drink', 'beverage') than the wine glass ('drink wine')"
   scene: [cup, bottle, wine glass, bowl, spoon]
   turns:
     - user: I'd like a hot drink
@@ -166,3 +165,14 @@
       expect: {proposes: vase}
     - user: exactly
       expect: {hands_over: vase}
+
+- name: no-that-names-the-offer
+  # the correction names the object just offered, but it is a "no": that object is turned down
+  scene: [sports ball, baseball glove, kite, book]
+  turns:
+    - user: Can I have the ball?
+      expect: {proposes: sports ball}
+    - user: no, something to catch the ball with
+      expect: {proposes: baseball glove}
+    - user: yes
+      expect: {hands_over: baseball glove}

@@ -140,6 +140,6 @@
     - user: I need a drink
       expect: {action: propose}
     - user: no
-      expect: {action: propose}
+      expect: {to: host}     # the next offer: a proposal or a choice question
     - user: oh never mind
       expect: {action: cancel}

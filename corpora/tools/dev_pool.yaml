@@ -713,3 +713,76 @@ episodes: |
   Hand Furong the scissors. | scissors | F | no, it's for Furong
   Can I have the hot dog? | hot dog | h |
   I'd like the book on the table. | book | h |
+# Held-out TEST episodes: written after the choice gap was calibrated on `episodes` above, never used
+# to fit or calibrate anything; `handover simulate corpora/episodes/test.jsonl` is the honest check.
+test_episodes: |
+  My throat is really dry. | bottle | h | no, something cold ; the water bottle
+  My throat is really dry. | cup | h | no, a warm drink ; tea, please
+  Furong looks parched. | bottle | F | no, some water ; no, for Furong
+  I could do with a nightcap. | wine glass | h | no, something alcoholic ; the glass
+  We're toasting the bride and groom. | wine glass | h | no, for the champagne
+  My tummy is rumbling. | sandwich | h | no, something filling ; the one with bread
+  My tummy is rumbling. | pizza | h | no, something cheesy ; the Italian one
+  My tummy is rumbling. | hot dog | h | no, a sausage
+  Furong skipped lunch. | sandwich | F | no, something with bread ; no, for Furong
+  Furong skipped lunch. | banana | F | no, some fruit ; the yellow one
+  I want something healthy to nibble. | carrot | h | no, something orange ; the vegetable
+  I want something healthy to nibble. | broccoli | h | no, something green
+  I want something healthy to nibble. | apple | h | no, a fruit ; the red one
+  It's my birthday today! | cake | h | no, something with candles
+  I'd love a treat with my coffee. | donut | h | no, the one with a hole
+  I'd love a treat with my coffee. | cake | h | no, a slice of something
+  I feel a bit down today. | teddy bear | h | no, something soft ; the toy bear
+  I feel a bit down today. | dog | h | no, an animal ; the one that wags its tail
+  Furong feels a bit down. | cat | F | no, a furry pet ; no, for Furong
+  I miss hearing birdsong. | bird | h | no, the animal
+  I've got an essay due tomorrow. | laptop | h | no, the computer
+  I've got an essay due tomorrow. | book | h | no, for studying ; something to read
+  I need to type a long email. | keyboard | h | no, the thing with keys
+  I need to type a long email. | laptop | h | no, the whole computer
+  The cursor won't move. | mouse | h | no, the computer mouse
+  Furong wants to watch the news. | remote | F | no, to switch the TV on ; no, for Furong
+  I need to ring my mum. | cell phone | h | no, the phone
+  What time is it? | clock | h | no, the one with hands
+  I'm running late for my meeting. | clock | h | no, to check the time
+  I'm running late for my meeting. | tie | h | no, something to wear ; the neck one
+  I've got a job interview. | tie | h | no, to look smart
+  Furong is off to a wedding. | tie | F | no, something to wear ; no, for Furong
+  The sky is getting dark and cloudy. | umbrella | h | no, for the rain
+  We're going on a hike later. | backpack | h | no, to carry my stuff ; the bag
+  We're going on a hike later. | bottle | h | no, something to drink
+  I'm off to the shops. | handbag | h | no, for my purse ; the red bag
+  Furong is going to school. | backpack | F | no, to carry books ; no, for Furong
+  These flowers need a home. | vase | h | no, to put them in water
+  I have to open this parcel. | scissors | h | no, to cut the tape
+  I need to trim this string. | scissors | h | no, something sharp
+  I just ate and my teeth feel dirty. | toothbrush | h | no, for my teeth
+  Let's have some fun in the garden. | frisbee | h | no, something to throw ; the disc
+  Let's have some fun in the garden. | sports ball | h | no, something to kick ; the ball
+  Let's have some fun in the garden. | kite | h | no, it's windy today
+  Furong wants to play a sport. | tennis racket | F | no, for tennis ; no, for Furong
+  Furong wants to play a sport. | baseball bat | F | no, for baseball ; the bat
+  Furong wants to play a sport. | baseball glove | F | no, to catch the ball
+  I want to go to the skate park. | skateboard | h | no, the board with wheels
+  It's breezy at the beach. | kite | h | no, something that flies
+  I'll have soup for dinner. | spoon | h | no, to eat the soup
+  I'll have soup for dinner. | bowl | h | no, something to pour it into
+  I'm eating spaghetti. | fork | h | no, the one with prongs
+  I'm stirring my tea. | spoon | h | no, the small one
+  Breakfast cereal time. | bowl | h | no, to pour it in
+  Breakfast cereal time. | spoon | h | no, to eat it with
+  I want to read a story. | book | h | no, the novel
+  Hand me that snack. | donut | h | no, the sweet one ; the doughnut
+  Hand me that snack. | hot dog | h | no, the savoury one
+  Can you give Furong the fruit? | orange | F | no, the citrus one ; no, for Furong
+  Could you pass the sports stuff? | sports ball | h | no, the round one
+  Could you pass the sports stuff? | baseball glove | h | no, to wear on my hand
+  Give me the tableware. | cup | h | no, for a drink
+  Give me the tableware. | fork | h | no, to eat with
+  I'd like a cup of coffee. | cup | h |
+  Pass me a banana. | banana | h |
+  Furong needs the laptop for work. | laptop | F | no, for Furong
+  Please hand me the kite. | kite | h |
+  Could you get me the remote control? | remote | h |
+  I'd like the teddy. | teddy bear | h |
+  Give Furong the umbrella. | umbrella | F | no, it's for Furong

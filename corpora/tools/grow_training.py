@@ -214,7 +214,8 @@ def furong_subjects(rng):
 
 
 MODAL_1 = ["I want to", "I need to", "I would like to", "I'd like to", "I have to", "I'm going to", "I wish to",
-           "I really want to", "I really need to"]
+           "I really want to", "I really need to",
+           "Let's", "Let me"]
 MODAL_3 = ["Furong wants to", "Furong needs to", "Furong would like to", "Furong has to", "Furong is going to",
            "My friend Furong wants to", "Furong really wants to"]
 COP_1 = ["I am", "I'm", "I am so", "I'm really", "I feel", "I feel so", "I am a bit", "I'm very", "I feel quite"]

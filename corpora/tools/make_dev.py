@@ -5,6 +5,7 @@
 corpora/dev/dev.jsonl        35 scenarios x 21 instructions (7 clear + 7 vague + 7 feeling) = 735
 corpora/dev/unseen.jsonl     instructions with sentence structures absent from training (type "unseen")
 corpora/episodes/dev.jsonl   simulated-user episodes (opening, goal, target, correction hints)
+corpora/episodes/test.jsonl  held-out episodes from other openings: reported, never calibrated on
 
 Deterministic (seeded); re-running regenerates byte-identical files. Run grow_training.py first:
 this script asserts that no held-out text occurs in corpora/train/*.jsonl (case-insensitive, and
@@ -106,8 +107,7 @@ def build_unseen(pool, rng):
     return lines
 
 
-def build_episodes(pool, rng):
-    entries = pool["episodes"]
+def build_episodes(entries, rng, prefix="e"):
     scenarios = CAT.scenarios()
     lines = []
     k = 0
@@ -125,7 +125,7 @@ def build_episodes(pool, rng):
                 others = rng.sample([i for i in full if i != e["goal"]], size - 1)
                 scene = [i for i in full if i == e["goal"] or i in others]
             k += 1
-            lines.append({"id": f"e{k:03d}", "scene": scene, "users": USERS, "speaker": "host",
+            lines.append({"id": f"{prefix}{k:03d}", "scene": scene, "users": USERS, "speaker": "host",
                           "opening": e["opening"], "goal": e["goal"], "target": e["target"], "hints": e["hints"]})
         rnd += 1
     return lines
@@ -178,22 +178,27 @@ def main():
     pool = {t: parse(raw[t]) for t in ("clear", "vague", "feeling")}
     pool["unseen"] = parse(raw["unseen"], with_base=True)
     pool["episodes"] = parse(raw["episodes"], episodes=True)
+    pool["test_episodes"] = parse(raw["test_episodes"], episodes=True)
     texts = [e["text"] for t in ("clear", "vague", "feeling", "unseen") for e in pool[t]]
     dup = [t for t, c in Counter(x.lower() for x in texts).items() if c > 1]
     assert not dup, dup
     dev, usage = build_dev(pool, random.Random(SEED))
     unseen = build_unseen(pool, random.Random(SEED + 1))
-    episodes = build_episodes(pool, random.Random(SEED + 2))
-    near = check(dev, unseen, episodes)
+    episodes = build_episodes(pool["episodes"], random.Random(SEED + 2))
+    test_episodes = build_episodes(pool["test_episodes"], random.Random(SEED + 3), prefix="t")
+    openings = {e["opening"].lower() for e in episodes}
+    assert not openings & {e["opening"].lower() for e in test_episodes}, "an opening is in both episode sets"
+    near = check(dev, unseen, episodes + test_episodes)
     write_jsonl(ROOT / "corpora" / "dev" / "dev.jsonl", dev)
     write_jsonl(ROOT / "corpora" / "dev" / "unseen.jsonl", unseen)
     write_jsonl(ROOT / "corpora" / "episodes" / "dev.jsonl", episodes)
+    write_jsonl(ROOT / "corpora" / "episodes" / "test.jsonl", test_episodes)
     print("pool sizes", {t: len(pool[t]) for t in pool})
     print("dev", len(dev), Counter(d["type"] for d in dev), Counter(d["target"] for d in dev),
           "distinct texts", len({d["text"] for d in dev}), "max reuse", max(usage.values()))
     print("unseen", len(unseen), Counter(u["base_type"] for u in unseen), Counter(u["target"] for u in unseen))
-    print("episodes", len(episodes), Counter(e["target"] for e in episodes),
-          Counter(len(e["hints"]) for e in episodes))
+    for name, lines in (("episodes", episodes), ("test episodes", test_episodes)):
+        print(name, len(lines), Counter(e["target"] for e in lines), Counter(len(e["hints"]) for e in lines))
     print(f"near-copies (token Jaccard >= 0.8 with a training sentence, not identical): {len(near)}")
     for n in near[:40]:
         print("  ", n)
