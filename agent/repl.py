@@ -351,7 +351,7 @@ def run_chat(args) -> int:
     scene, users, speaker = scene_and_people(args)  # InputError -> one line, exit 2 (cli.main)
     console = _console()
     from agent.voice import open_voice
-    voice = open_voice(args, console, users)  # None when typing; InputError -> one line, exit 2
+    voice = open_voice(args, console, users, scene)  # None when typing; InputError -> one line, exit 2
     listening = voice is not None and voice.listening
     interactive = sys.stdin.isatty() and not listening
     if interactive:

@@ -185,14 +185,22 @@ class Voice:
     """The chat's ears and mouth: `listen` returns the next transcript (EOFError when the files
     run out), `speak` says a reply aloud or into the next WAV file."""
 
-    def __init__(self, console, users: tuple[str, ...], listen_to: list[Path] | None, microphone: bool,
-                 speak_to: Path | None, speakers: bool, engine: str):
+    def __init__(self, console, users: tuple[str, ...], scene: tuple[str, ...], listen_to: list[Path] | None,
+                 microphone: bool, speak_to: Path | None, speakers: bool, engine: str):
         self.console = console
         self.hotwords = tuple(users)  # measured to help: README, Voice
         self.files = list(listen_to or [])
         self.microphone = _sounddevice("input") if microphone else None
         self.listening = microphone or listen_to is not None
         self.transcriber = transcriber() if self.listening else None
+        self.sound_alike = None
+        if self.listening:  # a misheard item or person's name put right (measured: README, Voice)
+            from nlu.sound_alike import for_scene
+            from nlu.speech import SpeechUnavailable
+            try:
+                self.sound_alike = for_scene(scene, users)
+            except SpeechUnavailable as exc:
+                raise InputError(str(exc)) from None
         self.out_dir = speak_to
         self.replies = 0
         self.player = None
@@ -220,7 +228,7 @@ class Voice:
                     continue
             else:
                 raise EOFError
-            return self.transcriber.transcribe(audio, self.hotwords).text
+            return self.sound_alike.correct(self.transcriber.transcribe(audio, self.hotwords).text)
 
     def speak(self, text: str) -> None:
         if self.tts is None:
@@ -237,7 +245,7 @@ class Voice:
                 self.tts = None
 
 
-def open_voice(args, console, users: tuple[str, ...]) -> Voice | None:
+def open_voice(args, console, users: tuple[str, ...], scene: tuple[str, ...]) -> Voice | None:
     """The Voice the chat arguments ask for, or None for a typed chat."""
     audio_in = getattr(args, "audio_in", None)
     audio_out = getattr(args, "audio_out", None)
@@ -248,7 +256,7 @@ def open_voice(args, console, users: tuple[str, ...]) -> Voice | None:
     out_dir = Path(audio_out) if audio_out else None
     if out_dir is not None and out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"--audio-out {out_dir}: not a folder")
-    return Voice(console, users, files, microphone=voice and files is None, speak_to=out_dir,
+    return Voice(console, users, scene, files, microphone=voice and files is None, speak_to=out_dir,
                  speakers=voice, engine=getattr(args, "tts", None) or "piper")
 
 

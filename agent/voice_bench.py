@@ -4,11 +4,15 @@
     handover voice-bench                       # the test set: WER overall and on names, latency
     handover voice-bench --set dev             # the dev set from audio: WER, and MRR beside text
     handover voice-bench --hotwords none       # the same without the scene's names as hints
+    handover voice-bench --set dev --sweep     # calibrate nlu.sound_alike's threshold (odd scenes)
 
-WER is word-level (jiwer) after a plain normaliser (case, punctuation, contractions, small
-numbers). The names' WER counts, over the people's names said, each name missed or misheard
-plus each name heard where none was said (hotwords can do that). Latency is the wall time of
-one transcription (nlu.speech.Transcriber), median over the clips.
+WER is word-level (jiwer) after a plain normaliser (case, punctuation, contractions as Whisper's
+English normaliser spells them out, "cannot" as "can not", small numbers), of the recogniser's
+text and of that text after nlu.sound_alike (a misheard scene word put right; the test set has no
+scene, so there every catalog item counts as on the table). The names' WER counts, over the
+people's names said, each name missed or misheard plus each name heard where none was said
+(hotwords can do that: "inserted"). Latency is the wall time of one transcription
+(nlu.speech.Transcriber), median over the clips.
 """
 from __future__ import annotations
 
@@ -30,13 +34,14 @@ NUMBERS = "zero one two three four five six seven eight nine ten eleven twelve".
 CONTRACTIONS = (("can't", "can not"), ("won't", "will not"), ("n't", " not"), ("'m", " am"),
                 ("'re", " are"), ("'ll", " will"), ("'ve", " have"), ("'d", " would"))
 IS_CONTRACTION = re.compile(r"\b(where|what|there|it|that|here|who|he|she|how)'s\b")
+SWEEP = (0.2, 0.25, 0.3, 0.35, 0.4)
 
 
 def normalise(text: str) -> str:
     """Lower case, no punctuation, contractions spelled out, 0-12 as words: a transcript and its
     reference differ only in words, not in how they are written."""
     text = text.lower().replace("\N{RIGHT SINGLE QUOTATION MARK}", "'")
-    text = IS_CONTRACTION.sub(r"\1 is", text)
+    text = IS_CONTRACTION.sub(r"\1 is", text).replace("cannot", "can not")
     for short, long in CONTRACTIONS:
         text = text.replace(short, long)
     text = re.sub(r"\b\d+\b", lambda m: NUMBERS[int(m.group())] if int(m.group()) < len(NUMBERS)
@@ -52,28 +57,37 @@ def _name(word: str) -> str:
 @dataclass(frozen=True)
 class Heard:
     clip: dict
-    text: str
+    raw: str        # the recogniser's text
+    text: str       # after nlu.sound_alike (the same as raw with --sound-alike off)
     seconds: float
 
 
-def name_errors(reference: str, hypothesis: str, names: set[str]) -> tuple[int, int]:
-    """(names said, name errors): a said name not heard as itself, or a name heard but not said."""
+@dataclass(frozen=True)
+class NameErrors:
+    said: int
+    errors: int     # said names not heard as themselves, plus names heard but not said
+    inserted: int   # names heard but not said
+
+
+def name_errors(reference: str, hypothesis: str, names: set[str]) -> NameErrors:
+    """The people's names said in `reference`, and how `hypothesis` got them wrong."""
     import jiwer
 
     ref, hyp = normalise(reference).split(), normalise(hypothesis).split()
     said = sum(_name(w) in names for w in ref)
     if not ref:
-        return said, sum(_name(w) in names for w in hyp)
-    errors = 0
+        inserted = sum(_name(w) in names for w in hyp)
+        return NameErrors(said, inserted, inserted)
+    missed = inserted = 0
     alignment = jiwer.process_words(" ".join(ref), " ".join(hyp) or "<empty>").alignments[0]
     for chunk in alignment:
         r = ref[chunk.ref_start_idx:chunk.ref_end_idx]
         h = hyp[chunk.hyp_start_idx:chunk.hyp_end_idx] if hyp else []
         if chunk.type == "equal":
             continue
-        errors += sum(_name(w) in names for w in r)
-        errors += sum(_name(w) in names and _name(w) not in {_name(x) for x in r} for w in h)
-    return said, errors
+        missed += sum(_name(w) in names for w in r)
+        inserted += sum(_name(w) in names and _name(w) not in {_name(x) for x in r} for w in h)
+    return NameErrors(said, missed + inserted, inserted)
 
 
 def wer(pairs: list[tuple[str, str]]) -> float:
@@ -104,31 +118,43 @@ def hints(clip: dict, mode: str, default_scene: tuple[str, ...]) -> tuple[str, .
     return people if mode == "people" else people + tuple(clip.get("scene") or default_scene)
 
 
-def transcribe_all(clips: list[dict], folder: Path, mode: str, progress: Progress) -> list[Heard]:
+def sound_alike(clip: dict, threshold: float | None = None):
+    """nlu.sound_alike for the clip's scene (a dev line's; the whole catalog for the test set)."""
+    from grounding.catalog import load_catalog
+    from nlu.sound_alike import THRESHOLD, for_scene
+
+    scene = clip.get("scene") or load_catalog().names
+    return for_scene(scene, clip["users"], THRESHOLD if threshold is None else threshold)
+
+
+def transcribe_all(clips: list[dict], folder: Path, mode: str, correct: bool, prompt: bool,
+                   progress: Progress) -> list[Heard]:
     from agent.repl import DEFAULT_CATEGORIES
     from grounding.catalog import load_catalog
-    from nlu.speech import Transcriber, read_audio
+    from nlu.speech import PROMPT, Transcriber, read_audio
 
-    model = Transcriber()
+    model = Transcriber(prompt=PROMPT if prompt else None)
     default_scene = load_catalog().scene_of(DEFAULT_CATEGORIES)
     task = progress.add_task(f"transcribing ({mode} hints)", total=len(clips))
     heard = []
     for clip in clips:
         result = model.transcribe(read_audio(folder / clip["file"]), hints(clip, mode, default_scene))
-        heard.append(Heard(clip, result.text, result.seconds))
+        text = sound_alike(clip).correct(result.text) if correct else result.text
+        heard.append(Heard(clip, result.text, text, result.seconds))
         progress.advance(task)
     return heard
 
 
 def hearing_summary(heard: list[Heard]) -> dict:
-    said = errors = 0
+    said = errors = inserted = 0
     for h in heard:
-        s, e = name_errors(h.clip["text"], h.text, {u.lower() for u in h.clip["users"]} - {"host"})
-        said, errors = said + s, errors + e
+        counts = name_errors(h.clip["text"], h.text, {u.lower() for u in h.clip["users"]} - {"host"})
+        said, errors, inserted = said + counts.said, errors + counts.errors, inserted + counts.inserted
     by_voice = {voice: wer([(h.clip["text"], h.text) for h in heard if h.clip["voice"] == voice])
                 for voice in sorted({h.clip["voice"] for h in heard})}
     return {"clips": len(heard), "wer": wer([(h.clip["text"], h.text) for h in heard]),
-            "names_said": said, "name_wer": errors / said if said else None,
+            "wer_recogniser": wer([(h.clip["text"], h.raw) for h in heard]),
+            "names_said": said, "name_wer": errors / said if said else None, "names_inserted": inserted,
             "wer_by_voice": by_voice,
             "median_latency_s": statistics.median(h.seconds for h in heard),
             "p95_latency_s": sorted(h.seconds for h in heard)[int(0.95 * (len(heard) - 1))]}
@@ -136,20 +162,45 @@ def hearing_summary(heard: list[Heard]) -> dict:
 
 def dev_mrr(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
     """MRR per request type from the transcripts, beside MRR from the dev set's own text."""
-    from dataclasses import replace
-
     from agent import evaluate
     from agent.cases import eval_cases
     from agent.models import ranker
 
-    by_id = {h.clip["id"]: h.text for h in heard}
-    cases = [case for case in eval_cases(dev) if case.id in by_id]
-    spoken = [replace(case, text=by_id[case.id]) for case in cases]
+    cases = {case.id: case for case in eval_cases(dev)}
     weights = ranker().weights
-    text = evaluate.summarise([evaluate.score(a, weights) for a in evaluate.analyse(cases, progress)])
-    audio = evaluate.summarise([evaluate.score(a, weights) for a in evaluate.analyse(spoken, progress)])
+    written = [cases[h.clip["id"]] for h in heard]
+    text = evaluate.summarise([evaluate.score(a, weights) for a in evaluate.analyse(written, progress)])
+    audio = _summary([h.text for h in heard], written, weights, progress)
     return [{"type": t.type, "n": t.n, "mrr_text": t.mrr, "mrr_audio": a.mrr,
              "slot_text": t.slot_accuracy, "slot_audio": a.slot_accuracy} for t, a in zip(text, audio)]
+
+
+def _summary(texts: list[str], cases: list, weights, progress: Progress):
+    from dataclasses import replace
+
+    from agent import evaluate
+
+    spoken = [replace(case, text=text) for case, text in zip(cases, texts)]
+    return evaluate.summarise([evaluate.score(a, weights) for a in evaluate.analyse(spoken, progress)])
+
+
+def sweep(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
+    """WER and MRR of the odd-numbered dev scenes (the tuning half) for sound-alike thresholds;
+    0 is the recogniser's text alone."""
+    from agent.cases import eval_cases
+    from agent.models import ranker
+
+    tuning = [h for h in heard if int(h.clip["id"][1:3]) % 2]
+    cases = {case.id: case for case in eval_cases(dev)}
+    written = [cases[h.clip["id"]] for h in tuning]
+    rows = []
+    for threshold in (0.0, *SWEEP):
+        texts = [sound_alike(h.clip, threshold).correct(h.raw) if threshold else h.raw for h in tuning]
+        summary = _summary(texts, written, ranker().weights, progress)
+        rows.append({"threshold": threshold, "wer": wer([(h.clip["text"], t) for h, t in zip(tuning, texts)]),
+                     "changed": sum(t != h.raw for h, t in zip(tuning, texts)),
+                     "mrr": {s.type: s.mrr for s in summary}})
+    return rows
 
 
 def _table(title: str, rows: list[tuple[str, str]]) -> Table:
@@ -162,6 +213,9 @@ def _table(title: str, rows: list[tuple[str, str]]) -> Table:
 
 
 def run(args) -> int:
+    if args.sweep and args.set != "dev":
+        from agent.cases import InputError
+        raise InputError("--sweep calibrates on the dev set: use it with --set dev")
     tool = speech_tool()
     console = Console()
     report: dict = {"hotwords": args.hotwords}
@@ -170,31 +224,47 @@ def run(args) -> int:
             clips = tool.test_clips(tool.test_lines())
         else:
             clips = tool.dev_clips()
+        # the whole set is built (once): a clip's silence and noise do not depend on --limit
+        manifest = tool.build(args.set, clips, progress=progress)
         if args.limit:
             clips = clips[:: max(1, len(clips) // args.limit)][: args.limit]
-        manifest = tool.build(args.set, clips, progress=progress)
-        folder = manifest.parent
-        wanted = {c["id"] for c in clips}
-        clips = [c for c in read_manifest(manifest) if c["id"] in wanted]
-        heard = transcribe_all(clips, folder, args.hotwords, progress)
+        records = {r["id"]: r for r in read_manifest(manifest)}
+        clips = [{**records[c["id"]], **c} for c in clips]
+        heard = transcribe_all(clips, manifest.parent, args.hotwords, args.sound_alike == "on",
+                               args.prompt == "on", progress)
         report["hearing"] = hearing_summary(heard)
         if args.out:
             Path(args.out).write_text("".join(json.dumps({"id": h.clip["id"], "text": h.clip["text"],
-                                                          "heard": h.text, "seconds": round(h.seconds, 3)})
+                                                          "recogniser": h.raw, "heard": h.text,
+                                                          "seconds": round(h.seconds, 3)})
                                               + "\n" for h in heard), encoding="utf-8")
-        if args.set == "dev":
+        if args.set == "dev" and args.sweep:
+            report["sweep"] = sweep(heard, tool.DEV, progress)
+        elif args.set == "dev":
             report["mrr"] = dev_mrr(heard, tool.DEV, progress)
     if args.json:
         print(json.dumps(report))
         return 0
     hearing = report["hearing"]
     rows = [("clips", str(hearing["clips"])), ("WER", f"{hearing['wer']:.1%}"),
+            ("WER of the recogniser alone", f"{hearing['wer_recogniser']:.1%}"),
             ("names said", str(hearing["names_said"])),
-            ("WER on names", "-" if hearing["name_wer"] is None else f"{hearing['name_wer']:.1%}")]
+            ("WER on names", "-" if hearing["name_wer"] is None else f"{hearing['name_wer']:.1%}"),
+            ("names heard but not said", str(hearing["names_inserted"]))]
     rows += [(f"WER, {voice} voice", f"{value:.1%}") for voice, value in hearing["wer_by_voice"].items()]
     rows += [("median latency per utterance", f"{hearing['median_latency_s']:.3f} s"),
              ("p95 latency per utterance", f"{hearing['p95_latency_s']:.3f} s")]
-    console.print(_table(f"voice-bench: {args.set} set, hotwords {args.hotwords}", rows))
+    console.print(_table(f"voice-bench: {args.set} set, hotwords {args.hotwords}, prompt {args.prompt}, "
+                         f"sound-alike {args.sound_alike}", rows))
+    if "sweep" in report:
+        table = Table(title="sound-alike threshold on the tuning half (odd dev scenes; 0: none)")
+        for column in ("threshold", "changed", "WER", "MRR clear", "MRR vague", "MRR feeling", "MRR all"):
+            table.add_column(column, justify="right")
+        for row in report["sweep"]:
+            table.add_row(f"{row['threshold']:.2f}", str(row["changed"]), f"{row['wer']:.2%}",
+                          *(f"{row['mrr'][t]:.3f}" if t in row["mrr"] else "-"
+                            for t in ("clear", "vague", "feeling", "all")))
+        console.print(table)
     if "mrr" in report:
         table = Table(title="dev-set MRR: from audio vs from text")
         for column in ("type", "n", "MRR text", "MRR audio", "difference"):
@@ -212,6 +282,12 @@ def register(sub) -> None:
                          help="test: corpora/speech/test.txt; dev: corpora/dev/dev.jsonl spoken")
     command.add_argument("--hotwords", choices=HOTWORDS, default="people",
                          help="recognition hints from the scene (default people: the users' names)")
+    command.add_argument("--prompt", choices=("on", "off"), default="on",
+                         help="nlu.speech.PROMPT as Whisper's initial prompt (default on)")
+    command.add_argument("--sound-alike", choices=("on", "off"), default="on",
+                         help="put misheard scene words right (nlu.sound_alike; default on)")
+    command.add_argument("--sweep", action="store_true",
+                         help="with --set dev: WER and MRR on the odd scenes for sound-alike thresholds")
     command.add_argument("--limit", type=int, help="only this many clips, spread over the set")
     command.add_argument("--out", help="write each clip's transcript here (JSONL)")
     command.add_argument("--json", action="store_true", help="print one JSON object")

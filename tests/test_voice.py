@@ -12,7 +12,7 @@ import pytest
 pytest.importorskip("faster_whisper", reason="the voice extra is not installed (make voice)")
 
 from agent.voice import Piper, read_wav, write_wav  # noqa: E402
-from agent.voice_bench import name_errors, normalise, speech_tool, wer  # noqa: E402
+from agent.voice_bench import NameErrors, name_errors, normalise, speech_tool, wer  # noqa: E402
 
 PROJECT = Path(__file__).resolve().parent.parent
 HANDOVER = str(PROJECT / ".venv" / "bin" / "handover")
@@ -42,11 +42,40 @@ def transcriber():
 
 def test_normaliser_and_name_errors():
     assert normalise("Where's my 4 cups? I'm late!") == "where is my four cups i am late"
-    # a name heard where none was said counts, as does a name misheard
-    assert name_errors("I want to play frisbee", "I want to play Furong", {"furong"}) == (0, 1)
-    assert name_errors("Please give Furong's cup", "Please give your own cup", {"furong"}) == (1, 1)
-    assert name_errors("Pass it to Priya", "pass it to Priya.", {"priya"}) == (1, 0)
+    assert normalise("I cannot, it's late") == normalise("I can't, it is late") == "i can not it is late"
+    # a name heard where none was said counts (and is an insertion), as does a name misheard
+    assert name_errors("I want to play frisbee", "I want to play Furong", {"furong"}) == NameErrors(0, 1, 1)
+    assert name_errors("Please give Furong's cup", "Please give your own cup", {"furong"}) == NameErrors(1, 1, 0)
+    assert name_errors("Pass it to Priya", "pass it to Priya.", {"priya"}) == NameErrors(1, 0, 0)
     assert wer([("give me the cup", "give me a cup")]) == pytest.approx(0.25)
+
+
+def test_prompt_said_back_is_noticed():
+    from nlu.speech import PROMPT, echoes
+
+    assert echoes("Sven A person at a table asks a robot for an object.", PROMPT)
+    assert echoes("Olu, a person asks a robot for an object", PROMPT)
+    assert not echoes("Give the robot the object on the table.", PROMPT)
+    assert not echoes("Please pass Furong the cola.", PROMPT)
+
+
+def test_sound_alike_puts_misheard_scene_words_right():
+    from nlu.sound_alike import distance, for_scene, phonemes
+
+    scene = for_scene(("bottle", "cake", "cup", "fork"), ("host", "Furong"))
+    assert scene.correct("Can you hand me a fort?") == "Can you hand me a fork?"
+    assert scene.correct("Kenji asks for the cape.") == "Kenji asks for the cake."
+    # "collar" is further from "cola" than the calibrated threshold lets through
+    assert scene.correct("Pass Furong the collar.") == "Pass Furong the collar."
+    looser = for_scene(("bottle", "cake", "cup", "fork"), ("host", "Furong"), threshold=0.35)
+    assert looser.correct("Pass Furong the collar.") == "Pass Furong the cola."
+    # left as heard: words that are already right, verbs, bare nouns, and any word the catalog
+    # knows, here "book" (not on this table) and "catch" (what a ball is for)
+    for text in ("Pass me the cup of tea.", "I feel sad today.", "Give me the book.",
+                 "I want to play catch."):
+        assert scene.correct(text) == text
+    assert distance(phonemes("cola"), phonemes("cola")) == 0
+    assert distance(phonemes("collar"), phonemes("cola")) < distance(phonemes("brother"), phonemes("cola"))
 
 
 @needs_sox

@@ -10,7 +10,8 @@ Each clip: text to speech, then sox resamples it to 16 kHz, pads it with 0.1-1.0
 each end and mixes in pink noise at 15-35 dB SNR (or none, one clip in four). Deterministic:
 a fixed seed draws the silences and noise levels, sox runs in repeatable mode (-R) and Piper's
 noise scales are 0, so a rerun writes the same samples. Each set's folder has manifest.jsonl:
-{"id", "file", "text", "users", "speaker", "voice", "speed", "snr_db"} (dev lines keep their id).
+{"id", "file", "text", "users", "speaker", "voice", "speed", "snr_db"} (dev lines keep their id
+and add their scene).
 A set whose manifest matches its sentences and settings is not rebuilt.
 """
 from __future__ import annotations
@@ -71,7 +72,7 @@ def dev_clips(path: Path = DEV) -> list[dict]:
     for i, raw in enumerate(path.read_text(encoding="utf-8").splitlines()):
         if raw.strip():
             record = json.loads(raw)
-            clips.append({"id": record["id"], "text": record["text"],
+            clips.append({"id": record["id"], "text": record["text"], "scene": record["scene"],
                           "users": record.get("users", list(DEFAULT_USERS)),
                           "voice": VOICES[i % len(VOICES)], "speed": SPEEDS[(i // 2) % len(SPEEDS)]})
     return clips
