@@ -136,6 +136,13 @@ class DialogueManager:
             chosen = None if turned_down else self._chosen(u, request)
             if chosen is not None:  # "the banana" to "apple or banana?"; "yes, the bottle"
                 return self._accept(request, chosen)
+            if u.kind is Kind.NO_INFO and len(request.offered) > 1:
+                # "no, the long yellow one" to "the apple or the banana?": a "no" is not a pick,
+                # so confirm the offer the words fit best; if neither fits best, both are turned down
+                refined = request.with_query(self._query(u))
+                ranking = self._ranking(refined)
+                if ranking.best in request.offered:
+                    return self._offer(refined, (ranking.best,), ranking)
         elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"
             return self._offer(request, request.offered, self._ranking(request))
         if u.kind is Kind.NO_INFO or len(request.offered) > 1 or u.target is None:
@@ -210,8 +217,8 @@ class DialogueManager:
         by_name = named(u.item.words, request.offered)
         if len(by_name) == 1:
             return next(iter(by_name))
-        if len(request.offered) < 2:
-            return None
+        if len(request.offered) < 2 or u.kind is Kind.NO_INFO:
+            return None  # a "no, ..." answer picks by name only
         best = self._ranking(request.with_query(self._query(u))).best
         return best if best in request.offered else None
 

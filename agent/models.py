@@ -156,7 +156,9 @@ def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
 
 def _policy_fingerprint() -> str:
     digest = hashlib.sha256(_attribute_fingerprint().encode())
-    for path in (FIT_EPISODES, Path(fitting.__file__), Path(import_module("agent.simulate").__file__)):
+    # the simulated dialogues' outcomes also hang on how the manager decides and what it understands
+    modules = ("agent.fitting", "agent.simulate", "agent.manager", "nlu.understand")
+    for path in (FIT_EPISODES, *(Path(import_module(name).__file__) for name in modules)):
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 

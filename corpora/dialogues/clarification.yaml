@@ -142,3 +142,12 @@
       expect: {proposes: sandwich}
     - user: no
       expect: {action: nothing_fits, says: nothing else here really fits}
+
+- name: choice-answered-no-with-information
+  choice_gap: 5.0     # force the question: its "no, ..." answer is what is tested
+  scene: [donut, banana, sandwich, book, cup]
+  turns:
+    - user: Can you get me a snack?
+      expect: {asks: true}
+    - user: no, the yellow one
+      expect: {action: propose, says: banana}   # a "no" is not a pick: confirm, never hand over
