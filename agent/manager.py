@@ -131,18 +131,9 @@ class DialogueManager:
             return self._propose(request.rejecting(request.offered))
         request = replace(request, target=u.target or request.target)
         if u.item:
-            # a "no, ..." turns a single offer down even when it names it ("no, to catch the ball")
-            turned_down = u.kind is Kind.NO_INFO and len(request.offered) == 1
-            chosen = None if turned_down else self._chosen(u, request)
-            if chosen is not None:  # "the banana" to "apple or banana?"; "yes, the bottle"
-                return self._accept(request, chosen)
-            if u.kind is Kind.NO_INFO and len(request.offered) > 1:
-                # "no, the long yellow one" to "the apple or the banana?": a "no" is not a pick,
-                # so confirm the offer the words fit best; if neither fits best, both are turned down
-                refined = request.with_query(self._query(u))
-                ranking = self._ranking(refined)
-                if ranking.best in request.offered:
-                    return self._offer(refined, (ranking.best,), ranking)
+            answered = self._answered(u, request)
+            if answered is not None:
+                return answered
         elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"
             return self._offer(request, request.offered, self._ranking(request))
         if u.kind is Kind.NO_INFO or len(request.offered) > 1 or u.target is None:
@@ -211,16 +202,27 @@ class DialogueManager:
     def _accept(self, request: RequestState, item: str):
         return Decision(Action.HAND_OVER, (item,), request.target), request, None, 1.0 / request.offers
 
-    def _chosen(self, u: Understanding, request: RequestState) -> str | None:
-        """The offered item the answer picks: the one it names, or, failing that, the one the
-        request with this answer ranks best in the whole scene (if that is on offer)."""
+    def _answered(self, u: Understanding, request: RequestState):
+        """An answer with item words that settles the open offer: the offer it names ("the banana"
+        to "apple or banana?"; "yes, the bottle"), or, to a choice, the offer the request with the
+        answer ranks best in the whole scene. A "no, ..." never hands over by ranking: it turns a
+        single offer down even when it names it ("no, to catch the ball"), and to a choice it has
+        the best-fitting offer confirmed ("no, the long yellow one"). None: the answer is news."""
+        negative = u.kind is Kind.NO_INFO
+        if negative and len(request.offered) == 1:
+            return None
         by_name = named(u.item.words, request.offered)
         if len(by_name) == 1:
-            return next(iter(by_name))
-        if len(request.offered) < 2 or u.kind is Kind.NO_INFO:
-            return None  # a "no, ..." answer picks by name only
-        best = self._ranking(request.with_query(self._query(u))).best
-        return best if best in request.offered else None
+            return self._accept(request, next(iter(by_name)))
+        if len(request.offered) < 2:
+            return None
+        refined = request.with_query(self._query(u))
+        ranking = self._ranking(refined)
+        if ranking.best not in request.offered:
+            return None  # neither offer fits best: more about the same request
+        if negative:
+            return self._offer(refined, (ranking.best,), ranking)
+        return self._accept(request, ranking.best)
 
     # -- rank ---------------------------------------------------------------------------------
     def _ranking(self, request: RequestState) -> Ranking:
