@@ -16,6 +16,7 @@ import subprocess
 import tempfile
 import wave
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -188,7 +189,7 @@ class Voice:
     def __init__(self, console, users: tuple[str, ...], scene: tuple[str, ...], listen_to: list[Path] | None,
                  microphone: bool, speak_to: Path | None, speakers: bool, engine: str):
         self.console = console
-        self.hotwords = tuple(users)  # measured to help: README, Voice
+        self.hotwords = tuple(users) + tuple(scene)  # the table's names: measured to help (README, Voice)
         self.files = list(listen_to or [])
         self.microphone = _sounddevice("input") if microphone else None
         self.listening = microphone or listen_to is not None
@@ -228,7 +229,8 @@ class Voice:
                     continue
             else:
                 raise EOFError
-            return self.sound_alike.correct(self.transcriber.transcribe(audio, self.hotwords).text)
+            heard = self.transcriber.transcribe(audio, self.hotwords)
+            return self.sound_alike.correct(heard.text, partial(self.transcriber.likelihoods, heard))
 
     def speak(self, text: str) -> None:
         if self.tts is None:

@@ -4,15 +4,16 @@
     handover voice-bench                       # the test set: WER overall and on names, latency
     handover voice-bench --set dev             # the dev set from audio: WER, and MRR beside text
     handover voice-bench --hotwords none       # the same without the scene's names as hints
-    handover voice-bench --set dev --sweep     # calibrate nlu.sound_alike's threshold (odd scenes)
+    handover voice-bench --set dev --sweep     # calibrate nlu.sound_alike's scene prior (odd scenes)
 
 WER is word-level (jiwer) after a plain normaliser (case, punctuation, contractions as Whisper's
 English normaliser spells them out, "cannot" as "can not", small numbers), of the recogniser's
 text and of that text after nlu.sound_alike (a misheard scene word put right; the test set has no
 scene, so there every catalog item counts as on the table). The names' WER counts, over the
 people's names said, each name missed or misheard plus each name heard where none was said
-(hotwords can do that: "inserted"). Latency is the wall time of one transcription
-(nlu.speech.Transcriber), median over the clips.
+(hotwords can do that: "inserted"). Latency is the wall time from the audio to the text the agent
+reads: the transcription (nlu.speech.Transcriber) and nlu.sound_alike's check of it against the
+clip, median over the clips.
 """
 from __future__ import annotations
 
@@ -20,7 +21,9 @@ import importlib.util
 import json
 import re
 import statistics
+import time
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 from rich.console import Console
@@ -28,13 +31,14 @@ from rich.progress import Progress
 from rich.table import Table
 
 from grounding.store import PROJECT_DIR
+from nlu.sound_alike import Hearing
 
 HOTWORDS = ("none", "people", "people+items")
 NUMBERS = "zero one two three four five six seven eight nine ten eleven twelve".split()
 CONTRACTIONS = (("can't", "can not"), ("won't", "will not"), ("n't", " not"), ("'m", " am"),
                 ("'re", " are"), ("'ll", " will"), ("'ve", " have"), ("'d", " would"))
 IS_CONTRACTION = re.compile(r"\b(where|what|there|it|that|here|who|he|she|how)'s\b")
-SWEEP = (0.2, 0.25, 0.3, 0.35, 0.4)
+SWEEP = (0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0)
 
 
 def normalise(text: str) -> str:
@@ -59,7 +63,8 @@ class Heard:
     clip: dict
     raw: str        # the recogniser's text
     text: str       # after nlu.sound_alike (the same as raw with --sound-alike off)
-    seconds: float
+    seconds: float  # the recogniser's and nlu.sound_alike's
+    hearing: Hearing | None = None   # nlu.sound_alike's scored readings of raw
 
 
 @dataclass(frozen=True)
@@ -111,36 +116,38 @@ def read_manifest(manifest: Path) -> list[dict]:
     return [json.loads(line) for line in manifest.read_text(encoding="utf-8").splitlines() if line]
 
 
-def hints(clip: dict, mode: str, default_scene: tuple[str, ...]) -> tuple[str, ...]:
+def hints(clip: dict, mode: str) -> tuple[str, ...]:
+    """The hotwords for a clip: its people and, with people+items, its scene's item names (a
+    test clip has no scene: only its people)."""
     if mode == "none":
         return ()
     people = tuple(clip["users"])
-    return people if mode == "people" else people + tuple(clip.get("scene") or default_scene)
+    return people if mode == "people" else people + tuple(clip.get("scene") or ())
 
 
-def sound_alike(clip: dict, threshold: float | None = None):
+def sound_alike(clip: dict):
     """nlu.sound_alike for the clip's scene (a dev line's; the whole catalog for the test set)."""
     from grounding.catalog import load_catalog
-    from nlu.sound_alike import THRESHOLD, for_scene
+    from nlu.sound_alike import for_scene
 
-    scene = clip.get("scene") or load_catalog().names
-    return for_scene(scene, clip["users"], THRESHOLD if threshold is None else threshold)
+    return for_scene(clip.get("scene") or load_catalog().names, clip["users"])
 
 
 def transcribe_all(clips: list[dict], folder: Path, mode: str, correct: bool, prompt: bool,
                    progress: Progress) -> list[Heard]:
-    from agent.repl import DEFAULT_CATEGORIES
-    from grounding.catalog import load_catalog
     from nlu.speech import PROMPT, Transcriber, read_audio
 
     model = Transcriber(prompt=PROMPT if prompt else None)
-    default_scene = load_catalog().scene_of(DEFAULT_CATEGORIES)
     task = progress.add_task(f"transcribing ({mode} hints)", total=len(clips))
     heard = []
     for clip in clips:
-        result = model.transcribe(read_audio(folder / clip["file"]), hints(clip, mode, default_scene))
-        text = sound_alike(clip).correct(result.text) if correct else result.text
-        heard.append(Heard(clip, result.text, text, result.seconds))
+        started = time.perf_counter()
+        result = model.transcribe(read_audio(folder / clip["file"]), hints(clip, mode))
+        hearing = None
+        if correct:
+            hearing = sound_alike(clip).hear(result.text, partial(model.likelihoods, result))
+        heard.append(Heard(clip, result.text, hearing.best() if hearing else result.text,
+                           time.perf_counter() - started, hearing))
         progress.advance(task)
     return heard
 
@@ -185,8 +192,8 @@ def _summary(texts: list[str], cases: list, weights, progress: Progress):
 
 
 def sweep(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
-    """WER and MRR of the odd-numbered dev scenes (the tuning half) for sound-alike thresholds;
-    0 is the recogniser's text alone."""
+    """WER and MRR of the odd-numbered dev scenes (the tuning half) for sound-alike's scene
+    priors; None is the recogniser's text alone."""
     from agent.cases import eval_cases
     from agent.models import ranker
 
@@ -194,10 +201,10 @@ def sweep(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
     cases = {case.id: case for case in eval_cases(dev)}
     written = [cases[h.clip["id"]] for h in tuning]
     rows = []
-    for threshold in (0.0, *SWEEP):
-        texts = [sound_alike(h.clip, threshold).correct(h.raw) if threshold else h.raw for h in tuning]
+    for prior in (None, *SWEEP):
+        texts = [h.raw if prior is None else h.hearing.best(prior) for h in tuning]
         summary = _summary(texts, written, ranker().weights, progress)
-        rows.append({"threshold": threshold, "wer": wer([(h.clip["text"], t) for h, t in zip(tuning, texts)]),
+        rows.append({"prior": prior, "wer": wer([(h.clip["text"], t) for h, t in zip(tuning, texts)]),
                      "changed": sum(t != h.raw for h, t in zip(tuning, texts)),
                      "mrr": {s.type: s.mrr for s in summary}})
     return rows
@@ -213,9 +220,10 @@ def _table(title: str, rows: list[tuple[str, str]]) -> Table:
 
 
 def run(args) -> int:
-    if args.sweep and args.set != "dev":
+    if args.sweep and (args.set != "dev" or args.sound_alike == "off"):
         from agent.cases import InputError
-        raise InputError("--sweep calibrates on the dev set: use it with --set dev")
+        raise InputError("--sweep calibrates sound-alike on the dev set: use it with --set dev "
+                         "and sound-alike on")
     tool = speech_tool()
     console = Console()
     report: dict = {"hotwords": args.hotwords}
@@ -238,10 +246,10 @@ def run(args) -> int:
                                                           "recogniser": h.raw, "heard": h.text,
                                                           "seconds": round(h.seconds, 3)})
                                               + "\n" for h in heard), encoding="utf-8")
-        if args.set == "dev" and args.sweep:
-            report["sweep"] = sweep(heard, tool.DEV, progress)
-        elif args.set == "dev":
+        if args.set == "dev":
             report["mrr"] = dev_mrr(heard, tool.DEV, progress)
+        if args.sweep:
+            report["sweep"] = sweep(heard, tool.DEV, progress)
     if args.json:
         print(json.dumps(report))
         return 0
@@ -257,11 +265,12 @@ def run(args) -> int:
     console.print(_table(f"voice-bench: {args.set} set, hotwords {args.hotwords}, prompt {args.prompt}, "
                          f"sound-alike {args.sound_alike}", rows))
     if "sweep" in report:
-        table = Table(title="sound-alike threshold on the tuning half (odd dev scenes; 0: none)")
-        for column in ("threshold", "changed", "WER", "MRR clear", "MRR vague", "MRR feeling", "MRR all"):
+        table = Table(title="sound-alike scene prior on the tuning half (odd dev scenes; -: none)")
+        for column in ("prior", "changed", "WER", "MRR clear", "MRR vague", "MRR feeling", "MRR all"):
             table.add_column(column, justify="right")
         for row in report["sweep"]:
-            table.add_row(f"{row['threshold']:.2f}", str(row["changed"]), f"{row['wer']:.2%}",
+            prior = "-" if row["prior"] is None else f"{row['prior']:.1f}"
+            table.add_row(prior, str(row["changed"]), f"{row['wer']:.2%}",
                           *(f"{row['mrr'][t]:.3f}" if t in row["mrr"] else "-"
                             for t in ("clear", "vague", "feeling", "all")))
         console.print(table)
@@ -280,14 +289,15 @@ def register(sub) -> None:
     command = sub.add_parser("voice-bench", help="WER, names' WER, latency and audio MRR (voice extra)")
     command.add_argument("--set", choices=("test", "dev"), default="test",
                          help="test: corpora/speech/test.txt; dev: corpora/dev/dev.jsonl spoken")
-    command.add_argument("--hotwords", choices=HOTWORDS, default="people",
-                         help="recognition hints from the scene (default people: the users' names)")
+    command.add_argument("--hotwords", choices=HOTWORDS, default="people+items",
+                         help="recognition hints (default people+items: the users' and the scene's "
+                              "item names, as the chat uses; test clips have no scene)")
     command.add_argument("--prompt", choices=("on", "off"), default="on",
                          help="nlu.speech.PROMPT as Whisper's initial prompt (default on)")
     command.add_argument("--sound-alike", choices=("on", "off"), default="on",
                          help="put misheard scene words right (nlu.sound_alike; default on)")
     command.add_argument("--sweep", action="store_true",
-                         help="with --set dev: WER and MRR on the odd scenes for sound-alike thresholds")
+                         help="with --set dev: WER and MRR on the odd scenes for sound-alike's scene priors")
     command.add_argument("--limit", type=int, help="only this many clips, spread over the set")
     command.add_argument("--out", help="write each clip's transcript here (JSONL)")
     command.add_argument("--json", action="store_true", help="print one JSON object")

@@ -1,35 +1,34 @@
-"""Misheard object words, put right by sound: a noun in a transcript that sounds like a word of
-the scene's item names (or the people's names) but is not one becomes that word, e.g. "hand me
-a fort" -> "hand me a fork" when a fork is on the table.
+"""Misheard scene words, put right by sound and checked against the audio: "hand me a fort"
+becomes "hand me a fork" when a fork is on the table and the clip fits "fork" well enough.
 
-Sound is espeak-ng's IPA (Piper's bundled phonemiser, in the voice extra); two words' distance
-is a phoneme edit distance where a vowel for a vowel, or a vowel more or less, costs half (a
-recogniser swaps vowels far more than consonants), over the longer word's length. Only the head
-nouns of determined noun phrases are candidates (spaCy's parse: "the cape", "a fort"), as
-a request names a thing; verbs, small words and bare nouns ("today", "at school") stay as heard.
-THRESHOLD is the one with the best MRR on the odd-numbered scenes of the spoken dev set
-(`handover voice-bench --set dev --sweep`), tuned on nothing else.
+Candidates: each noun phrase of the transcript (spaCy's noun chunks, without determiners, and
+each shorter tail of one: "yellow first bat", "first bat", "bat") is compared with the scene's
+item names and aliases and the people's names by sound, espeak-ng's IPA (Piper's bundled
+phonemiser). The distance is a phoneme edit distance where a vowel for a vowel, or a vowel more or
+less, costs half (a recogniser swaps vowels far more than consonants), over the longer length;
+the NEAREST scene words within MAX_DISTANCE make candidate sentences.
+
+Check: the recogniser scores every candidate sentence against the clip (log P(text | audio),
+nlu.speech.Transcriber.likelihoods). The scene lends its own words a prior, SCENE_PRIOR in log
+units: a candidate replaces the transcript when its score plus the prior beats the transcript's
+(plus the prior too if the transcript already names a scene word). The prior is the one with the
+best MRR on the odd-numbered scenes of the spoken dev set (`handover voice-bench --set dev
+--sweep`), tuned on nothing else.
 """
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Iterable
+from typing import Callable, Iterable, Sequence
 
-THRESHOLD = 0.25
+MAX_DISTANCE = 0.5
+NEAREST = 3
+SCENE_PRIOR = 4.0
 VOWELS = set("aeiouyæɑɒɔəɚɛɜɝɪʊʌɐɘɵɤɯøœ")
 NOT_SOUNDS = re.compile("[ˈˌː ‿-]")
-NOUNS = {"NOUN", "PROPN"}
-DETERMINED = {"det", "poss"}   # "the cola", "my brolly": how a request names a thing
-WORD = re.compile(r"[A-Za-z][A-Za-z']*")
-
-
-@dataclass(frozen=True)
-class Snap:
-    heard: str
-    word: str
-    distance: float
+NOT_NAMING = {"det", "poss"}      # "the", "my": not part of what a phrase names
+Likelihoods = Callable[[Sequence[str]], Sequence[float]]
 
 
 @lru_cache(maxsize=1)
@@ -44,9 +43,9 @@ def _phonemizer():
 
 
 @lru_cache(maxsize=4096)
-def phonemes(word: str) -> str:
-    """The word's sounds as IPA letters, without stress, length or word breaks."""
-    sentences = _phonemizer().phonemize("en-us", word)
+def phonemes(phrase: str) -> str:
+    """The phrase's sounds as IPA letters, without stress, length or word breaks."""
+    sentences = _phonemizer().phonemize("en-us", phrase.replace("-", " "))
     return NOT_SOUNDS.sub("", "".join("".join(s) for s in sentences))
 
 
@@ -71,61 +70,79 @@ def distance(a: str, b: str) -> float:
     return previous[-1] / max(len(a), len(b))
 
 
-def vocabulary(phrases: Iterable[str]) -> tuple[str, ...]:
-    """The content words of names like "tennis racket" or "cup of tea" (no "of")."""
-    from spacy.lang.en.stop_words import STOP_WORDS
+@dataclass(frozen=True)
+class Candidate:
+    text: str       # the transcript with one phrase replaced
+    heard: str      # that phrase as heard
+    word: str       # the scene word in its place
+    score: float    # log P(text | audio)
 
-    words = {w.lower() for phrase in phrases for w in WORD.findall(phrase)}
-    return tuple(sorted(w for w in words if w not in STOP_WORDS and len(w) > 2))
+
+@dataclass(frozen=True)
+class Hearing:
+    """A transcript and the scene readings of it, scored against the clip."""
+    text: str
+    score: float
+    names_scene: bool               # the transcript already has a scene word for a phrase
+    candidates: tuple[Candidate, ...]
+
+    def best(self, prior: float = SCENE_PRIOR) -> str:
+        top = max(self.candidates, key=lambda c: c.score, default=None)
+        own = self.score + (prior if self.names_scene else 0.0)
+        return top.text if top is not None and top.score + prior > own else self.text
+
+
+def phrases(text: str) -> list[tuple[int, int]]:
+    """(start, end) of each noun phrase of `text` and of each shorter tail of it."""
+    from nlu.parse import nlp
+
+    spans = set()
+    for chunk in nlp()(text).noun_chunks:
+        words = [t for t in chunk if t.dep_ not in NOT_NAMING and t.pos_ not in ("PRON", "DET")]
+        for i in range(len(words)):
+            spans.add((words[i].idx, words[-1].idx + len(words[-1].text)))
+    return sorted(spans)
 
 
 class SoundAlike:
-    """`correct(text)` puts the scene's words where the transcript has nouns that sound like them.
-    `known` are words left alone (the catalog's, so an object not on the table keeps its name)."""
+    """`hear(text, likelihoods)` scores the scene readings of a transcript; `correct` is its
+    best one. `words` are the scene's names (items, aliases, people)."""
 
-    def __init__(self, words: Iterable[str], known: Iterable[str] = (), threshold: float = THRESHOLD):
-        self.words = vocabulary(words)
-        self.known = set(self.words) | set(vocabulary(known))
-        self.sounds = {word: phonemes(word) for word in self.words}
-        self.threshold = threshold
+    def __init__(self, words: Iterable[str], prior: float = SCENE_PRIOR):
+        self.words = tuple(sorted({w.strip() for w in words if w.strip()}))
+        self.lowered = {w.lower() for w in self.words}
+        self.prior = prior
 
-    def nearest(self, heard: str) -> Snap | None:
-        """The scene word that sounds most like `heard`, if within the threshold."""
+    def nearest(self, heard: str) -> list[tuple[float, str]]:
+        """The NEAREST scene words within MAX_DISTANCE of `heard`, by sound."""
         sound = phonemes(heard)
-        best = min(((distance(sound, s), w) for w, s in self.sounds.items()), default=None)
-        if best is None or best[0] > self.threshold:
-            return None
-        return Snap(heard, best[1], best[0])
+        near = sorted((distance(sound, phonemes(w)), w) for w in self.words if w.lower() != heard.lower())
+        return [(d, w) for d, w in near[:NEAREST] if d <= MAX_DISTANCE]
 
-    def snaps(self, text: str) -> list[tuple[int, int, Snap]]:
-        """(start, end, snap) for each noun of `text` that should be a scene word."""
-        from nlu.parse import nlp
+    def readings(self, text: str) -> tuple[list[tuple[str, str, str]], bool]:
+        """(sentence, heard, word) for each scene word that sounds like a phrase of `text`, and
+        whether `text` already names a scene word."""
+        found, names_scene = [], False
+        for start, end in phrases(text):
+            heard = text[start:end]
+            names_scene |= heard.lower() in self.lowered
+            found += [(text[:start] + word + text[end:], heard, word) for _, word in self.nearest(heard)]
+        return found, names_scene
 
-        found = []
-        for token in nlp()(text):
-            word = token.text.lower()
-            if (token.pos_ not in NOUNS or not WORD.fullmatch(token.text) or token.is_stop
-                    or not any(child.dep_ in DETERMINED for child in token.children)
-                    or word in self.known or token.lemma_.lower() in self.known):
-                continue
-            snap = self.nearest(word)
-            if snap is not None:
-                found.append((token.idx, token.idx + len(token.text), snap))
-        return found
+    def hear(self, text: str, likelihoods: Likelihoods) -> Hearing:
+        readings, names_scene = self.readings(text)
+        scores = likelihoods([text] + [sentence for sentence, _, _ in readings])
+        return Hearing(text, scores[0], names_scene,
+                       tuple(Candidate(s, h, w, score) for (s, h, w), score in zip(readings, scores[1:])))
 
-    def correct(self, text: str) -> str:
-        for start, end, snap in reversed(self.snaps(text)):
-            text = text[:start] + snap.word + text[end:]
-        return text
+    def correct(self, text: str, likelihoods: Likelihoods) -> str:
+        return self.hear(text, likelihoods).best(self.prior)
 
 
-def for_scene(scene: Iterable[str], users: Iterable[str], threshold: float = THRESHOLD) -> SoundAlike:
-    """A SoundAlike for the scene's items (names and aliases) and the people at the table; every
-    word the catalog knows (names, aliases, kinds, uses, needs, descriptions) is left as heard."""
+def for_scene(scene: Iterable[str], users: Iterable[str], prior: float = SCENE_PRIOR) -> SoundAlike:
+    """A SoundAlike for the scene's items (names and aliases) and the people at the table."""
     from grounding.catalog import load_catalog
 
     catalog = load_catalog()
-    words = [w for name in scene for item in [catalog.item(name)] for w in (item.name, *item.aliases)]
-    known = [w for item in catalog.items
-             for w in (item.name, *item.aliases, *item.hypernyms, *item.uses, *item.needs, item.description)]
-    return SoundAlike(words + list(users), known, threshold)
+    items = [w for name in scene for item in [catalog.item(name)] for w in (item.name, *item.aliases)]
+    return SoundAlike(items + list(users), prior)

@@ -59,23 +59,51 @@ def test_prompt_said_back_is_noticed():
     assert not echoes("Please pass Furong the cola.", PROMPT)
 
 
-def test_sound_alike_puts_misheard_scene_words_right():
-    from nlu.sound_alike import distance, for_scene, phonemes
+def test_packaged_tokenizer_is_repaired():
+    """The packaged tokenizer.json lacks GPT-2's first merge, so " the" was " " + "the"."""
+    from tokenizers import Tokenizer
 
-    scene = for_scene(("bottle", "cake", "cup", "fork"), ("host", "Furong"))
-    assert scene.correct("Can you hand me a fort?") == "Can you hand me a fork?"
-    assert scene.correct("Kenji asks for the cape.") == "Kenji asks for the cake."
-    # "collar" is further from "cola" than the calibrated threshold lets through
-    assert scene.correct("Pass Furong the collar.") == "Pass Furong the collar."
-    looser = for_scene(("bottle", "cake", "cup", "fork"), ("host", "Furong"), threshold=0.35)
-    assert looser.correct("Pass Furong the collar.") == "Pass Furong the cola."
-    # left as heard: words that are already right, verbs, bare nouns, and any word the catalog
-    # knows, here "book" (not on this table) and "catch" (what a ball is for)
-    for text in ("Pass me the cup of tea.", "I feel sad today.", "Give me the book.",
-                 "I want to play catch."):
-        assert scene.correct(text) == text
+    from nlu.speech import model_path, repaired_tokenizer
+
+    tokenizer = Tokenizer.from_file(str(model_path() / "tokenizer.json"))
+    assert tokenizer.encode(" the table", add_special_tokens=False).tokens == ["Ġthe", "Ġtable"]
+    broken = json.dumps({"model": {"merges": ["Ġt h", "Ġth e", "a b"]}}).encode()
+    assert json.loads(repaired_tokenizer(broken))["model"]["merges"] == ["Ġ t", "Ġt h", "Ġth e", "a b"]
+    assert repaired_tokenizer(repaired_tokenizer(broken)) == repaired_tokenizer(broken)
+
+
+def test_sound_alike_readings_of_a_transcript():
+    from nlu.sound_alike import distance, for_scene, phonemes, phrases
+
+    scene = for_scene(("bottle", "cake", "cup", "fork", "frisbee"), ("host", "Furong"))
+    text = "Could I have the yellow first B?"
+    assert sorted(text[a:b] for a, b in phrases(text)) == ["B", "first B", "yellow first B"]
+    readings, names_scene = scene.readings("Can you hand me a fort?")
+    assert "Can you hand me a fork?" in [sentence for sentence, _, _ in readings] and not names_scene
+    assert "Could I have the yellow frisbee?" in [s for s, _, _ in scene.readings(text)[0]]
+    assert scene.readings("Pass me the cup of tea.")[1]        # already names a scene word
+    assert scene.readings("I feel sad today.") == ([], False)  # no noun phrase like a scene word
     assert distance(phonemes("cola"), phonemes("cola")) == 0
     assert distance(phonemes("collar"), phonemes("cola")) < distance(phonemes("brother"), phonemes("cola"))
+
+
+def test_sound_alike_checks_readings_against_the_clip(tmp_path, piper, transcriber):
+    """A reading wins only when the clip fits it: the fork said is put back for a misheard
+    "fort", and a book said is not turned into a scene word."""
+    from agent.voice import load_utterance
+    from nlu.sound_alike import for_scene
+
+    scene = for_scene(("bottle", "cake", "cup", "fork"), ("host", "Furong"))
+    for said, misheard, expected in (
+            ("Can you hand me a fork?", "Can you hand me a fort?", "Can you hand me a fork?"),
+            ("Give me the book.", "Give me the book.", "Give me the book."),
+            ("Give me the book.", "Give me the cup.", "Give me the cup.")):
+        write_wav(tmp_path / "said.wav", piper.synthesize(said))
+        heard = transcriber.transcribe(load_utterance(tmp_path / "said.wav"), ("host", "Furong"))
+        hearing = scene.hear(misheard, lambda texts: transcriber.likelihoods(heard, texts))
+        assert hearing.best() == expected, (said, hearing)
+        if said == misheard:
+            assert all(c.score < hearing.score for c in hearing.candidates)
 
 
 @needs_sox
