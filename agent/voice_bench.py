@@ -62,9 +62,13 @@ def _name(word: str) -> str:
 class Heard:
     clip: dict
     raw: str        # the recogniser's text
-    text: str       # after nlu.sound_alike (the same as raw with --sound-alike off)
     seconds: float  # the recogniser's and nlu.sound_alike's
-    hearing: Hearing | None = None   # nlu.sound_alike's scored readings of raw
+    hearing: Hearing | None = None   # nlu.sound_alike's scored readings of raw (None: it is off)
+
+    @property
+    def text(self) -> str:
+        """The text the agent reads: after nlu.sound_alike."""
+        return self.hearing.best() if self.hearing else self.raw
 
 
 @dataclass(frozen=True)
@@ -146,8 +150,7 @@ def transcribe_all(clips: list[dict], folder: Path, mode: str, correct: bool, pr
         hearing = None
         if correct:
             hearing = sound_alike(clip).hear(result.text, partial(model.likelihoods, result))
-        heard.append(Heard(clip, result.text, hearing.best() if hearing else result.text,
-                           time.perf_counter() - started, hearing))
+        heard.append(Heard(clip, result.text, time.perf_counter() - started, hearing))
         progress.advance(task)
     return heard
 

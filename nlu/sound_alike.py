@@ -109,14 +109,16 @@ class SoundAlike:
     best one. `words` are the scene's names (items, aliases, people)."""
 
     def __init__(self, words: Iterable[str], prior: float = SCENE_PRIOR):
-        self.words = tuple(sorted({w.strip() for w in words if w.strip()}))
-        self.lowered = {w.lower() for w in self.words}
+        words = sorted({w.strip() for w in words if w.strip()})
+        # sounded out now: a missing phonemiser is reported when the voice is set up, not mid-chat
+        self.sounds = {word: phonemes(word) for word in words}
+        self.lowered = {w.lower() for w in words}
         self.prior = prior
 
     def nearest(self, heard: str) -> list[tuple[float, str]]:
         """The NEAREST scene words within MAX_DISTANCE of `heard`, by sound."""
         sound = phonemes(heard)
-        near = sorted((distance(sound, phonemes(w)), w) for w in self.words if w.lower() != heard.lower())
+        near = sorted((distance(sound, s), w) for w, s in self.sounds.items() if w.lower() != heard.lower())
         return [(d, w) for d, w in near[:NEAREST] if d <= MAX_DISTANCE]
 
     def readings(self, text: str) -> tuple[list[tuple[str, str, str]], bool]:

@@ -139,9 +139,8 @@ def _short_window_model():
         encoded = None
 
         def encode(self, features):
-            output = super().encode(features[..., : self.frames])
-            self.encoded = np.array(output)
-            return output
+            self.encoded = super().encode(features[..., : self.frames])
+            return self.encoded
 
     return ShortWindow
 
@@ -156,7 +155,11 @@ class Transcriber:
         except ImportError:
             raise SpeechUnavailable("faster-whisper is not installed: install the voice extra "
                                     "(pip install -e '.[voice]' or make voice)") from None
+        from faster_whisper.tokenizer import Tokenizer
+
         self.model = model_class(str(path), device="cpu", compute_type="int8", cpu_threads=threads)
+        self.tokenizer = Tokenizer(self.model.hf_tokenizer, self.model.model.is_multilingual,
+                                   task="transcribe", language="en")
         self.beam_size = beam_size
         self.prompt = prompt
 
@@ -183,21 +186,16 @@ class Transcriber:
         if prompt and echoes(text, prompt):
             text, prompt = self._decode(padded, hotwords, None), None
         speech = padded.size * FRAMES_PER_S // SAMPLE_RATE // 2 + MEMORY_MARGIN
-        return Transcript(text, time.perf_counter() - started, audio.size / SAMPLE_RATE,
-                          np.ascontiguousarray(self.model.encoded[:, :speech]), self._start(prompt))
+        # the speech part only, contiguous for CTranslate2
+        encoded = np.ascontiguousarray(np.asarray(self.model.encoded)[:, :speech])
+        return Transcript(text, time.perf_counter() - started, audio.size / SAMPLE_RATE, encoded,
+                          self._start(prompt))
 
     def _start(self, prompt: str | None) -> tuple[int, ...]:
         """The decoder's start tokens for scoring readings: the prompt the clip was decoded
         with, no timestamps, and no hotwords (with them scoring took twice as long)."""
-        tokenizer = self._tokenizer()
-        previous = tokenizer.encode(" " + prompt.strip()) if prompt else []
-        return tuple(self.model.get_prompt(tokenizer, previous, without_timestamps=True))
-
-    def _tokenizer(self):
-        from faster_whisper.tokenizer import Tokenizer
-
-        return Tokenizer(self.model.hf_tokenizer, self.model.model.is_multilingual,
-                         task="transcribe", language="en")
+        previous = self.tokenizer.encode(" " + prompt.strip()) if prompt else []
+        return tuple(self.model.get_prompt(self.tokenizer, previous, without_timestamps=True))
 
     def likelihoods(self, heard: Transcript, texts: Sequence[str]) -> tuple[float, ...]:
         """log P(text | audio) of each text for the clip `heard` came from, by forced decoding
@@ -206,9 +204,8 @@ class Transcriber:
 
         if not texts:
             return ()
-        tokenizer = self._tokenizer()
         # the end token too: without it a reading that drops words would score higher
-        tokens = [tokenizer.encode(" " + text.strip()) + [tokenizer.eot] for text in texts]
+        tokens = [self.tokenizer.encode(" " + text.strip()) + [self.tokenizer.eot] for text in texts]
         memory = ctranslate2.StorageView.from_array(np.repeat(heard.encoded, len(tokens), axis=0))
         frames = [heard.encoded.shape[1] * 2] * len(tokens)
         results = self.model.model.align(memory, list(heard.start), tokens, frames)
