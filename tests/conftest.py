@@ -16,5 +16,5 @@ def _sessions_in_tmp(tmp_path, monkeypatch):
 
 @pytest.fixture(scope="session")
 def ranker_model():
-    from agent.models import ranker
+    from agent.learning.artefacts import ranker
     return ranker()

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from agent.scene_view import layout_view
+from agent.dialogue.world_view import layout_view
 from grounding import attributes
 from grounding.catalog import load_catalog
 from grounding.perception import DetectedObject
@@ -20,7 +20,7 @@ FRUIT_TABLE = ("apple", "banana", "orange", "frisbee", "book", "cup")
 
 @pytest.fixture(scope="module")
 def words():
-    from agent.models import attribute_model
+    from agent.learning.artefacts import attribute_model
     return attribute_model()
 
 
@@ -121,8 +121,8 @@ def test_dev_set_is_held_out_and_learnable():
 
 
 def test_dev_set_resolves_at_least_95_percent(words, ranker_model):
-    from agent import evaluate
-    from agent.cases import eval_cases
+    from agent.evaluation import requests as evaluate
+    from agent.evaluation.cases import eval_cases
 
     results = [evaluate.score(a, ranker_model.weights, words)
                for a in evaluate.analyse(eval_cases(PROJECT / "corpora/dev/attributes.jsonl"))]

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from agent.cases import InputError
-from agent.decision import Action, Refusal
-from agent.dialogues import load_file, load_suites, run_dialogue
-from agent.manager import new_manager
+from agent.evaluation.cases import InputError
+from agent.dialogue.decision import Action, Refusal
+from agent.evaluation.suites import load_file, load_suites, run_dialogue
+from agent.dialogue.manager import new_manager
 from sim.program import Op, Step
 
 PROJECT = Path(__file__).resolve().parent.parent

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
-from agent.cases import InputError
-from agent.cli import main
-from agent.dialogues import load_file, load_suites, run_dialogue
+from agent.evaluation.cases import InputError
+from agent.cli.main import main
+from agent.evaluation.suites import load_file, load_suites, run_dialogue
 
 PROJECT = Path(__file__).resolve().parent.parent
 SUITES = PROJECT / "corpora" / "dialogues"

@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 
-from agent.cases import InputError, eval_cases
-from agent.cli import main
-from agent.dialogues import load_file, run_dialogue
-from agent.manager import new_manager
-from agent.scene_view import GestureSpec, layout_view
+from agent.evaluation.cases import InputError, eval_cases
+from agent.cli.main import main
+from agent.evaluation.suites import load_file, run_dialogue
+from agent.dialogue.manager import new_manager
+from agent.dialogue.world_view import GestureSpec, layout_view
 from grounding.fusion import Evidence, fuse
 from grounding.gesture import WIDTH, Pointing, point_towards, pointed
 from grounding.ranking import rank
@@ -167,7 +167,7 @@ def test_eval_modes_on_a_small_set(tmp_path, capsys):
 
 
 def test_ties_and_draws_are_credited_in_expectation():
-    from agent.modes import _credit
+    from agent.evaluation.gesture_modes import _credit
 
     values = np.array([[0.5, 0.5, 0.1],    # the wanted item ties for first with one other
                        [0.2, 0.7, 0.1],    # second
@@ -209,7 +209,7 @@ def test_the_arm_shows_in_the_camera_and_perception_ignores_it():
 
     if not render_available():
         pytest.skip("no Vulkan rendering device")
-    from agent.scene_view import perceived_view
+    from agent.dialogue.world_view import perceived_view
     from sim.perceive import perceive
     from sim.pointing import PointingArm
 

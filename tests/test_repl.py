@@ -114,7 +114,7 @@ def test_chat_on_a_pipe(tmp_path):
     (["--users", "host,Furong", "--speaker", "Ana"], "unknown user: Ana (valid: host, Furong)"),
 ])
 def test_chat_rejects_unknown_names(tmp_path, capsys, argv, message):
-    from agent.cli import main
+    from agent.cli.main import main
     assert main(["chat", "--no-sim", "--sessions", str(tmp_path / "sessions"), *argv]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: ") and message in err and err.count("\n") == 1
@@ -158,6 +158,6 @@ def test_chat_with_the_simulation_on(tmp_path):
 
 def test_sim_robot_build_failure_is_one_clear_error():
     pytest.importorskip("sapien")
-    from agent.sim_robot import SimRobot, SimUnavailable
+    from agent.robots.simulated import SimRobot, SimUnavailable
     with pytest.raises(SimUnavailable, match=r"^simulation unavailable: unknown item\(s\): unicorn$"):
         SimRobot(["unicorn"], ["host"], render=False)

@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from agent import report
-from agent.cases import InputError
+from agent.evaluation import report
+from agent.evaluation.cases import InputError
 from grounding.store import CORPORA_DIR
 
 CHROMIUM = Path("/usr/bin/chromium")

@@ -4,7 +4,7 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from agent.manager import new_manager
+from agent.dialogue.manager import new_manager
 from nlu import Kind, Understanding, understand
 
 SCENE = ("bottle", "cup", "apple", "book", "banana", "scissors")

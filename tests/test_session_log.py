@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from agent.session_log import SessionLog, list_sessions, read_records, summarise
+from agent.dialogue.session_log import SessionLog, list_sessions, read_records, summarise
 
 PROJECT = Path(__file__).resolve().parent.parent
 HANDOVER = str(PROJECT / ".venv" / "bin" / "handover")

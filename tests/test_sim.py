@@ -120,7 +120,7 @@ def test_invalid_requests_raise_clear_errors(sim):
 
 
 def test_cli_json_line():
-    harness = ("import argparse, sys; from agent.sim_command import register; "
+    harness = ("import argparse, sys; from agent.cli.sim_command import register; "
                "ap = argparse.ArgumentParser(); sub = ap.add_subparsers(dest='c', required=True); "
                "register(sub); a = ap.parse_args(); sys.exit(a.handler(a))")
     env = dict(os.environ, HANDOVER_NO_RENDER="1")

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import pytest
 
-from agent.cases import InputError
-from agent.cli import main
-from agent.simulate import read_episodes, run_episode
+from agent.evaluation.cases import InputError
+from agent.cli.main import main
+from agent.evaluation.simulated_user import read_episodes, run_episode
 
 EPISODES = [
     {"id": "s1", "scene": ["apple", "orange", "banana", "bottle", "book"], "users": ["host", "Furong"],

@@ -1,5 +1,5 @@
 # References by colour, size, shape, place and relation (grounding/attributes.py), on the seeded
-# layout the text-only chat sees (agent.scene_view.layout_view, seed 0). Left and right are the
+# layout the text-only chat sees (agent.dialogue.world_view.layout_view, seed 0). Left and right are the
 # robot's. Layouts used below:
 #   fruit table   apple (left, red), frisbee, banana (yellow), cup, book (blue), orange (right)
 #   desk          mouse (nearest host), laptop, cup, bowl, book, scissors (nearest Furong)

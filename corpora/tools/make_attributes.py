@@ -27,7 +27,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from agent.scene_view import layout_view  # noqa: E402
+from agent.dialogue.world_view import layout_view  # noqa: E402
 from grounding.catalog import load_catalog  # noqa: E402
 
 WORDS = yaml.safe_load((ROOT / "corpora" / "attributes" / "words.yaml").read_text())

@@ -30,7 +30,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
 
-from agent.voice import Espeak, Piper, read_wav, write_wav  # noqa: E402
+from agent.cli.voice import Espeak, Piper, read_wav, write_wav  # noqa: E402
 from grounding.store import CORPORA_DIR, cache_dir  # noqa: E402
 
 SEED = 7

@@ -13,7 +13,7 @@ import numpy as np
 from sklearn.linear_model import LogisticRegression
 from sklearn.model_selection import GroupKFold
 
-from agent.evaluate import Analysis, score
+from agent.evaluation.requests import Analysis, score
 from grounding.ranking import standardise
 
 MAX_PAIRS_PER_CASE = 40
@@ -75,7 +75,7 @@ def calibrate_choice_gap(episodes, model, advance=lambda: None) -> tuple[float, 
     """The gap from simulated dialogues, where each person wants one particular object (the
     labelled requests accept any suitable one, so there a question rarely pays), each question
     costing QUESTION_COST proposals."""
-    from agent.simulate import run_episode, summarise
+    from agent.evaluation.simulated_user import run_episode, summarise
 
     table = []
     for gap in EPISODE_GAPS:

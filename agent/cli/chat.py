@@ -21,9 +21,9 @@ from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 
-from agent.cases import InputError
+from agent.evaluation.cases import InputError
 
-# agent.decision, agent.manager and nlu import spaCy (seconds): they load in _build, after the
+# agent.dialogue.decision, agent.dialogue.manager and nlu import spaCy (seconds): they load in _build, after the
 # arguments are checked, so a typo in --items is answered at once.
 
 DEFAULT_CATEGORIES = ("food", "kitchen", "indoor")
@@ -159,7 +159,7 @@ def status_line(session) -> str:
 
 # -- the chat -------------------------------------------------------------------------------------
 class Chat:
-    voice = None  # an agent.voice.Voice that speaks each reply (chat --voice / --audio-out)
+    voice = None  # an agent.cli.voice.Voice that speaks each reply (chat --voice / --audio-out)
 
     def __init__(self, console: Console, manager, log, robot_kind: str, robot=None):
         self.console = console
@@ -219,7 +219,7 @@ class Chat:
 
     def point(self, words: list[str]) -> None:
         """/point ITEM or /point X Y: the speaker points there, with a few degrees of noise."""
-        from agent.scene_view import GestureSpec, table_error
+        from agent.dialogue.world_view import GestureSpec, table_error
 
         if not words:
             self.note("usage: /point ITEM, or /point X Y for a spot on the table in metres (see /scene)")
@@ -278,7 +278,7 @@ class Chat:
                    "error": f"{type(exc).__name__}: {exc}"[:LOG_TEXT_CHARS]})
 
     def show(self, turn) -> None:
-        from agent.decision import Action
+        from agent.dialogue.decision import Action
 
         self.say(turn.reply)
         outcome = turn.outcome
@@ -312,13 +312,13 @@ def _read_line(interactive: bool) -> str:
 
 def _build(args, console: Console, scene, users, speaker):
     """(manager, robot, robot kind, notices): loads everything before the first prompt."""
-    from agent.manager import DialogueManager, Session, new_manager
-    from agent.robot import TextOnly
+    from agent.dialogue.manager import DialogueManager, Session, new_manager
+    from agent.robots.protocol import TextOnly
 
     notices: list[str] = []
     robot, kind = None, "text"
     if not getattr(args, "no_sim", False):
-        from agent.sim_robot import SimRobot, SimUnavailable
+        from agent.robots.simulated import SimRobot, SimUnavailable
         try:
             robot, kind = SimRobot(scene, users, background=True), "sim"
         except SimUnavailable as exc:
@@ -331,7 +331,7 @@ def _build(args, console: Console, scene, users, speaker):
     except Exception:  # noqa: BLE001 - only a warm-up; the first real turn reports any problem
         pass
     if robot is not None:
-        from agent.sim_robot import SimUnavailable
+        from agent.robots.simulated import SimUnavailable
         try:
             robot.wait_ready()
             if robot.notice:
@@ -342,7 +342,7 @@ def _build(args, console: Console, scene, users, speaker):
             robot, kind = None, "text"
     manager.robot = robot or TextOnly()
     if robot is not None:  # point into what the robot's camera sees
-        from agent.scene_view import perceived_view
+        from agent.dialogue.world_view import perceived_view
         manager.look = lambda: perceived_view(robot.perceive(), users)
     return manager, robot, kind, notices
 
@@ -350,7 +350,7 @@ def _build(args, console: Console, scene, users, speaker):
 def run_chat(args) -> int:
     scene, users, speaker = scene_and_people(args)  # InputError -> one line, exit 2 (cli.main)
     console = _console()
-    from agent.voice import open_voice
+    from agent.cli.voice import open_voice
     voice = open_voice(args, console, users, scene)  # None when typing; InputError -> one line, exit 2
     listening = voice is not None and voice.listening
     interactive = sys.stdin.isatty() and not listening
@@ -388,7 +388,7 @@ def run_chat(args) -> int:
         else:
             manager, robot, kind, notices = pending.result()
         loaded_s = time.perf_counter() - started
-        from agent.session_log import SessionLog, sessions_dir
+        from agent.dialogue.session_log import SessionLog, sessions_dir
         log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
                          {"scene": list(scene), "users": list(users), "speaker": speaker,
                           "robot": kind, "rendering": bool(robot and robot.rendering)})

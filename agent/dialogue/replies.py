@@ -1,8 +1,8 @@
 """What the agent says, and what a turn leaves in the session log."""
 from __future__ import annotations
 
-from agent.decision import Action, Decision, Outcome, Refusal, Turn
-from agent.state import RequestState
+from agent.dialogue.decision import Action, Decision, Outcome, Refusal, Turn
+from agent.dialogue.state import RequestState
 from sim.program import Op
 from nlu import Understanding
 

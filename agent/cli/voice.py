@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from agent.cases import InputError
+from agent.evaluation.cases import InputError
 
 TTS_ENGINES = ("piper", "espeak")
 MAX_FILES = 10_000

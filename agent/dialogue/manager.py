@@ -7,13 +7,13 @@ from typing import Callable
 
 import numpy as np
 
-from agent import commands, replies
-from agent.decision import Action, Decision, Outcome, Turn
-from agent.policy import Policy
-from agent.robot import Robot, TextOnly
-from agent.scene_view import SceneView, layout_view
-from agent.session_log import SessionLog
-from agent.state import RequestState
+from agent.dialogue import direct_commands as commands, replies
+from agent.dialogue.decision import Action, Decision, Outcome, Turn
+from agent.dialogue.policy import Policy
+from agent.robots.protocol import Robot, TextOnly
+from agent.dialogue.world_view import SceneView, layout_view
+from agent.dialogue.session_log import SessionLog
+from agent.dialogue.state import RequestState
 from grounding.attributes import attribute_ranking
 from grounding.fusion import Evidence, fuse
 from grounding.gesture import Pointing, pointed
@@ -86,7 +86,7 @@ class DialogueManager:
         """What the utterance describes: the tagger misses some describing words ("the thing
         nearest to me", "no, the one on the right"), which then are its item words; and a person
         named only as a landmark ("the one closest to Furong") is not the recipient."""
-        from agent.models import attribute_model
+        from agent.learning.artefacts import attribute_model
 
         session = self.session
         said = reference(u.text, session.users)
@@ -234,7 +234,7 @@ class DialogueManager:
         """Re-ranked by what the latest describing utterance says about attributes and places
         ("the red one", "no, the one next to the laptop"), with the ranking of the utterances that
         describe nothing as the prior ("I want fruit" ... "the yellow one")."""
-        from agent.models import attribute_model
+        from agent.learning.artefacts import attribute_model
 
         session, words = self.session, attribute_model()
         said = [reference(q.sentence, session.users) for q in request.queries]
@@ -289,7 +289,7 @@ def new_manager(scene: tuple[str, ...], users: tuple[str, ...], speaker: str,
                 look: Callable[[], SceneView] | None = None, model=None) -> DialogueManager:
     """A manager over a fresh session, with the trained weights and calibrated policy
     (choice_gap overrides the calibrated one, for exercising the choice-question branch)."""
-    from agent.models import attribute_model, dialogue_policy, ranker
+    from agent.learning.artefacts import attribute_model, dialogue_policy, ranker
 
     model = model or ranker()
     attribute_model()  # loaded (or built) with the other models, not at the first describing turn

@@ -12,9 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Callable
 
-from agent.decision import Action, Decision, Outcome, Refusal
-from agent.policy import Policy
-from agent.robot import Robot
+from agent.dialogue.decision import Action, Decision, Outcome, Refusal
+from agent.dialogue.policy import Policy
+from agent.robots.protocol import Robot
 from grounding.ranking import Ranking, named
 from nlu import Kind, Understanding
 from sim.program import Op, Step

@@ -16,9 +16,10 @@ from pathlib import Path
 import numpy as np
 from rich.progress import Progress
 
-from agent import evaluate, fitting
-from agent.cases import eval_cases
-from agent.policy import Policy
+from agent.evaluation import requests as evaluate
+from agent.learning import fitting
+from agent.evaluation.cases import eval_cases
+from agent.dialogue.policy import Policy
 from grounding import attributes, object_index as object_index_module, ranking
 from grounding.catalog import CATALOG_PATH
 from grounding.ranking import FEATURES
@@ -97,7 +98,7 @@ def ranker() -> RankerModel:
 
 
 def _attribute_fingerprint() -> str:
-    from agent import scene_view
+    from agent.dialogue import world_view as scene_view
     from nlu import references
 
     digest = hashlib.sha256(_fingerprint().encode())
@@ -109,7 +110,7 @@ def _attribute_fingerprint() -> str:
 def build_attributes(weights: np.ndarray, progress: Progress) -> attributes.WordModel:
     """The word x attribute model from corpora/attributes/train.jsonl, over the layouts the
     simulator's sampler gives each case's scene and seed."""
-    from agent.scene_view import layout_view
+    from agent.dialogue.world_view import layout_view
     from nlu.corpus import load_training
     from nlu.parse import parse_many
     from nlu.references import references
@@ -157,7 +158,7 @@ def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
 def _policy_fingerprint() -> str:
     digest = hashlib.sha256(_attribute_fingerprint().encode())
     # the simulated dialogues' outcomes also hang on how the manager decides and what it understands
-    modules = ("agent.fitting", "agent.simulate", "agent.manager", "nlu.understand")
+    modules = ("agent.learning.fitting", "agent.evaluation.simulated_user", "agent.dialogue.manager", "nlu.understand")
     for path in (FIT_EPISODES, *(Path(import_module(name).__file__) for name in modules)):
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
@@ -178,7 +179,7 @@ def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]
     state = "missing" if not path.exists() else "out of date or unreadable"
     print(f"notice: the choice-question gap is {state}; calibrating it on simulated dialogues",
           file=sys.stderr)
-    from agent.simulate import read_episodes
+    from agent.evaluation.simulated_user import read_episodes
 
     model = ranker()
     with Progress(transient=True) as progress:

@@ -6,7 +6,7 @@ import sys
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
-from agent.cases import InputError
+from agent.evaluation.cases import InputError
 
 MAX_DRAWS = 1000  # eval --draws: noise draws per pointing case
 
@@ -22,10 +22,10 @@ def _eval(args) -> int:
     from rich.console import Console
     from rich.progress import Progress
 
-    from agent import evaluate
-    from agent.cases import eval_cases
-    from agent.models import attribute_model, ranker
-    from agent.tables import eval_table
+    from agent.evaluation import requests as evaluate
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import attribute_model, ranker
+    from agent.cli.tables import eval_table
 
     if not 1 <= args.draws <= MAX_DRAWS:
         raise InputError(f"--draws must be from 1 to {MAX_DRAWS}")
@@ -45,7 +45,7 @@ def _eval(args) -> int:
 def _modes(args, analyses, weights) -> int:
     from rich.console import Console
 
-    from agent import modes
+    from agent.evaluation import gesture_modes as modes
 
     prepared = modes.prepare(analyses, weights, args.draws)
     if not prepared:
@@ -63,7 +63,7 @@ def _modes(args, analyses, weights) -> int:
 def _train(args) -> int:
     from rich.console import Console
 
-    from agent.models import attribute_model, dialogue_policy, ranker as load_ranker, train_all
+    from agent.learning.artefacts import attribute_model, dialogue_policy, ranker as load_ranker, train_all
 
     if args.if_needed:
         load_ranker()  # builds only what is missing or stale, with a notice
@@ -87,8 +87,8 @@ def _train(args) -> int:
 def _sessions(args) -> int:
     from rich.console import Console
 
-    from agent.session_log import list_sessions, sessions_dir
-    from agent.tables import sessions_table
+    from agent.dialogue.session_log import list_sessions, sessions_dir
+    from agent.cli.tables import sessions_table
 
     directory = sessions_dir(args.dir)
     found = list_sessions(directory)
@@ -100,17 +100,17 @@ def _sessions(args) -> int:
 
 
 def _chat(args) -> int:
-    from agent.repl import run_chat
+    from agent.cli.chat import run_chat
     return run_chat(args)
 
 
 def _dialogues(args) -> int:
-    from agent.dialogues import run_suites
+    from agent.evaluation.suites import run_suites
     return run_suites([Path(p) for p in args.paths], verbose=args.verbose)
 
 
 def _simulate(args) -> int:
-    from agent.simulate import run_episodes
+    from agent.evaluation.simulated_user import run_episodes
     return run_episodes(Path(args.episodes), Path(args.out) if args.out else None)
 
 
@@ -120,7 +120,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="A robot assistant that works out which object you want and hands it over.")
     parser.add_argument("--version", action="version", version=f"handover {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    from agent import voice, voice_bench  # light: the voice extra loads only when used
+    from agent.cli import voice, voice_bench  # light: the voice extra loads only when used
 
     chat = sub.add_parser("chat", help="talk to the robot (the main job)")
     chat.add_argument("--categories", help="scene = every item of these categories, e.g. food,kitchen,indoor")
@@ -163,7 +163,8 @@ def build_parser() -> argparse.ArgumentParser:
     sessions.add_argument("--dir", help="the sessions directory (default ./sessions)")
     sessions.set_defaults(handler=_sessions)
 
-    from agent import bench, report, sim_command
+    from agent.cli import bench, sim_command
+    from agent.evaluation import report
 
     report.register(sub)
     bench.register(sub)

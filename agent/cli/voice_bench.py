@@ -172,9 +172,9 @@ def hearing_summary(heard: list[Heard]) -> dict:
 
 def dev_mrr(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
     """MRR per request type from the transcripts, beside MRR from the dev set's own text."""
-    from agent import evaluate
-    from agent.cases import eval_cases
-    from agent.models import ranker
+    from agent.evaluation import requests as evaluate
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import ranker
 
     cases = {case.id: case for case in eval_cases(dev)}
     weights = ranker().weights
@@ -188,7 +188,7 @@ def dev_mrr(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
 def _summary(texts: list[str], cases: list, weights, progress: Progress):
     from dataclasses import replace
 
-    from agent import evaluate
+    from agent.evaluation import requests as evaluate
 
     spoken = [replace(case, text=text) for case, text in zip(cases, texts)]
     return evaluate.summarise([evaluate.score(a, weights) for a in evaluate.analyse(spoken, progress)])
@@ -197,8 +197,8 @@ def _summary(texts: list[str], cases: list, weights, progress: Progress):
 def sweep(heard: list[Heard], dev: Path, progress: Progress) -> list[dict]:
     """WER and MRR of the odd-numbered dev scenes (the tuning half) for sound-alike's scene
     priors; None is the recogniser's text alone."""
-    from agent.cases import eval_cases
-    from agent.models import ranker
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import ranker
 
     tuning = [h for h in heard if int(h.clip["id"][1:3]) % 2]
     cases = {case.id: case for case in eval_cases(dev)}
@@ -224,7 +224,7 @@ def _table(title: str, rows: list[tuple[str, str]]) -> Table:
 
 def run(args) -> int:
     if args.sweep and (args.set != "dev" or args.sound_alike == "off"):
-        from agent.cases import InputError
+        from agent.evaluation.cases import InputError
         raise InputError("--sweep calibrates sound-alike on the dev set: use it with --set dev "
                          "and sound-alike on")
     tool = speech_tool()

@@ -17,7 +17,7 @@ import threading
 from concurrent.futures import Future
 from pathlib import Path
 
-from agent.decision import Outcome
+from agent.dialogue.decision import Outcome
 from sim.program import Step
 
 PHYSICS_ONLY_NOTICE = ("sim: no Vulkan rendering device; physics-only simulation "

@@ -58,7 +58,7 @@ def _handover_cmd() -> list[str]:
     if exe.exists():
         return [str(exe)]
     found = shutil.which("handover")
-    return [found] if found else [sys.executable, "-m", "agent.cli"]
+    return [found] if found else [sys.executable, "-m", "agent.cli.main"]
 
 
 def cold_start_once(env: dict) -> dict:
@@ -122,8 +122,8 @@ def _r(x, digits):
 # ---- in-process figures -------------------------------------------------------------------
 
 def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
-    from agent.cases import eval_cases
-    from agent.manager import new_manager
+    from agent.evaluation.cases import eval_cases
+    from agent.dialogue.manager import new_manager
     cases = eval_cases(DEV)
     step = max(1, len(cases) // n)
     chosen = cases[::step][:n]
@@ -147,9 +147,9 @@ def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
 
 
 def eval_throughput(repeats: int) -> dict:
-    from agent import evaluate
-    from agent.cases import eval_cases
-    from agent.models import ranker
+    from agent.evaluation import requests as evaluate
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import ranker
     cases = eval_cases(DEV)
     weights = ranker().weights
     rates = []
@@ -163,7 +163,7 @@ def eval_throughput(repeats: int) -> dict:
 
 
 def episode_throughput(repeats: int) -> dict:
-    from agent.simulate import read_episodes, run_episode
+    from agent.evaluation.simulated_user import read_episodes, run_episode
     episodes = read_episodes(EPISODES)
     who = "agent/simulate.py"
     rates = []
@@ -220,16 +220,16 @@ def peak_memory_mb() -> dict:
 # ---- profiling a missed target ------------------------------------------------------------
 
 _PROFILE_SNIPPETS = {
-    "eval": ("from agent import evaluate\nfrom agent.cases import eval_cases\n"
-             "from agent.models import ranker\nw = ranker().weights\n"
+    "eval": ("from agent.evaluation import requests as evaluate\nfrom agent.evaluation.cases import eval_cases\n"
+             "from agent.learning.artefacts import ranker\nw = ranker().weights\n"
              f"c = eval_cases({str(DEV)!r})\n"
              "[evaluate.score(a, w) for a in evaluate.analyse(c)]\n"),
-    "warm_turn": ("from agent.cases import eval_cases\nfrom agent.manager import new_manager\n"
+    "warm_turn": ("from agent.evaluation.cases import eval_cases\nfrom agent.dialogue.manager import new_manager\n"
                   f"c = eval_cases({str(DEV)!r})\n"
                   "for _ in range(3):\n"
                   "    for x in c[::3]:\n"
                   "        new_manager(x.scene, x.users, x.speaker).turn(x.text)\n"),
-    "cold_start": ("from agent.manager import new_manager\n"
+    "cold_start": ("from agent.dialogue.manager import new_manager\n"
                    f"new_manager(tuple({COLD_ITEMS!r}.split(',')), ('host','Furong'), 'host')"
                    ".turn('I am thirsty')\n"),
 }
@@ -369,7 +369,7 @@ def _s(x):
 def run(args) -> int:
     from rich.progress import Progress
     if args.repeats < 1:
-        from agent.cases import InputError
+        from agent.evaluation.cases import InputError
         raise InputError("--repeats must be at least 1")
     with Progress(transient=True, disable=args.json or not sys.stderr.isatty()) as progress:
         result = run_bench(args.repeats, args.profile, progress)

@@ -23,8 +23,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from agent.cases import InputError, _strings, check_people, check_scene, json_lines
-from agent.decision import Action, Decision
+from agent.evaluation.cases import InputError, _strings, check_people, check_scene, json_lines
+from agent.dialogue.decision import Action, Decision
 
 MAX_PROPOSALS = 6
 MAX_TURNS = 20          # a safety net: an episode that neither succeeds nor fails stops here
@@ -116,7 +116,7 @@ def _for(target: str, speaker: str) -> str:
 def run_episode(episode: Episode, model=None, choice_gap: float | None = None) -> EpisodeResult:
     """One simulated dialogue (model and choice_gap: a RankerModel and gap other than the trained ones,
     for calibration)."""
-    from agent.manager import new_manager
+    from agent.dialogue.manager import new_manager
 
     manager = new_manager(episode.scene, episode.users, episode.speaker, choice_gap=choice_gap, model=model)
     result = EpisodeResult(episode.id, success=False)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Protocol
 
-from agent.decision import Outcome
+from agent.dialogue.decision import Outcome
 from sim.program import Op, Step, run_program
 
 

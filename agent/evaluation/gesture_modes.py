@@ -20,7 +20,7 @@ from itertools import product
 import numpy as np
 from rich.table import Table
 
-from agent.evaluate import Analysis, language_ranking
+from agent.evaluation.requests import Analysis, language_ranking
 from grounding.fusion import EPSILON, floored_sum
 from grounding.gesture import WIDTH, Pointing, Width, likelihood
 from grounding.ranking import Ranking
@@ -45,7 +45,7 @@ class Prepared:
 
 def _rays(analysis: Analysis, draws: int) -> list[Pointing]:
     """The case's ray, then draws - 1 more of the same gesture, each seeded by the case id and draw."""
-    from agent.scene_view import layout_view
+    from agent.dialogue.world_view import layout_view
 
     case = analysis.case
     view = layout_view(case.scene, case.users, case.seed)

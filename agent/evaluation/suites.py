@@ -25,7 +25,7 @@ A turn may come with a pointing gesture by the speaker: `point_at: ITEM` or `poi
     says        a case-insensitive substring of the agent's reply
     holds       an item: the robot holds it after the turn; null: its hand is empty
 
-A dialogue with `sim: true` runs on the SAPIEN simulation (agent.sim_robot.SimRobot) instead of
+A dialogue with `sim: true` runs on the SAPIEN simulation (agent.robots.simulated.SimRobot) instead of
 the text-only robot: one simulator per set of users, restarted on each dialogue's scene.
 """
 from __future__ import annotations
@@ -38,9 +38,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from agent.cases import InputError, check_people, check_scene, gesture_spec, read_text
-from agent.decision import Action, Turn
-from agent.scene_view import GestureSpec
+from agent.evaluation.cases import InputError, check_people, check_scene, gesture_spec, read_text
+from agent.dialogue.decision import Action, Turn
+from agent.dialogue.world_view import GestureSpec
 
 DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap", "sim"}
 GESTURE_KEYS = {"point_at", "point_to", "noise_deg"}
@@ -323,7 +323,7 @@ def mismatch(expect: Expect, turn: Turn, held: str | None = None) -> str | None:
 def sim_robot(dialogue: Dialogue, robots: dict):
     """The simulated robot for a `sim: true` dialogue: one per set of users (a build compiles
     the renderer's shaders, seconds), restarted on this dialogue's scene."""
-    from agent.sim_robot import SimRobot
+    from agent.robots.simulated import SimRobot
 
     robot = robots.get(dialogue.users)
     if robot is None:
@@ -336,8 +336,8 @@ def sim_robot(dialogue: Dialogue, robots: dict):
 def run_dialogue(dialogue: Dialogue, on_turn=None, robots: dict | None = None) -> Result:
     """Run one dialogue; a `sim: true` one on a simulator from `robots` (users -> SimRobot),
     or on one of its own."""
-    from agent.manager import new_manager
-    from agent.sim_robot import SimUnavailable
+    from agent.dialogue.manager import new_manager
+    from agent.robots.simulated import SimUnavailable
 
     own = {} if robots is None else None
     try:

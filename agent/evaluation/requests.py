@@ -10,7 +10,7 @@ from functools import lru_cache
 import numpy as np
 from rich.progress import Progress
 
-from agent.cases import EvalCase
+from agent.evaluation.cases import EvalCase
 from grounding.attributes import WordModel, attribute_ranking
 from grounding.embeddings import prefetch
 from grounding.fusion import fuse
@@ -105,7 +105,7 @@ def _gesture(case: EvalCase) -> tuple[Pointing | None, tuple[DetectedObject, ...
     """The case's pointing ray (noise seeded by the case id) and the layout it points into."""
     if case.gesture is None:
         return None, ()
-    from agent.scene_view import layout_view
+    from agent.dialogue.world_view import layout_view
 
     view = layout_view(case.scene, case.users, case.seed)
     rng = np.random.default_rng(zlib.crc32(case.id.encode()))
@@ -115,7 +115,7 @@ def _gesture(case: EvalCase) -> tuple[Pointing | None, tuple[DetectedObject, ...
 def _seen(analysis: Analysis):
     """The layout the case's sentence is grounded in, and where the users stand; None when
     the sampler cannot lay this many objects out."""
-    from agent.scene_view import layout_view
+    from agent.dialogue.world_view import layout_view
 
     case = analysis.case
     try:

@@ -9,7 +9,7 @@ proposals / turns per simulated episode, ranker vs baseline MRR per type, the cl
 trade-off curve, and a table against the paper's published numbers.
 
 The lead wires `register(subparsers)` into agent/cli.py; the handler returns the exit code and
-raises agent.cases.InputError for missing or bad input files (cli.main prints it, exit 2).
+raises agent.evaluation.cases.InputError for missing or bad input files (cli.main prints it, exit 2).
 """
 from __future__ import annotations
 
@@ -21,7 +21,7 @@ from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from agent.cases import InputError, json_lines
+from agent.evaluation.cases import InputError, json_lines
 from grounding.store import CORPORA_DIR
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
@@ -37,7 +37,7 @@ OURS, BASE, PAPER = "#c0392b", "#7f8c8d", "#2c3e50"
 
 def read_episodes(path: Path) -> tuple[list, list[dict]]:
     """Episodes to simulate, or (if the file is `handover simulate --out` output) its records."""
-    from agent import simulate
+    from agent.evaluation import simulated_user as simulate
 
     records = json_lines(path)
     if not all("success" in r and "opening" not in r for _, r in records):
@@ -57,7 +57,7 @@ def _turn_count(value) -> int:
 
 
 def _simulate_all(episodes: list, progress) -> list[dict]:
-    from agent.simulate import run_episode
+    from agent.evaluation.simulated_user import run_episode
 
     task = progress.add_task("simulating episodes", total=len(episodes)) if progress else None
     out = []
@@ -290,7 +290,7 @@ def plot_sessions(rrs: list[float], out: Path) -> str:
 
 
 def _session_rrs(directory: Path) -> tuple[list[float], int]:
-    from agent.session_log import list_sessions, read_records
+    from agent.dialogue.session_log import list_sessions, read_records
     if not directory.is_dir():
         raise InputError(f"{directory}: no such directory")
     sessions = list_sessions(directory)
@@ -301,9 +301,9 @@ def _session_rrs(directory: Path) -> tuple[list[float], int]:
 
 def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
                  sessions: Path | None = None, progress=None) -> Report:
-    from agent import evaluate
-    from agent.cases import eval_cases
-    from agent.models import dialogue_calibration, dialogue_policy, ranker
+    from agent.evaluation import requests as evaluate
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import dialogue_calibration, dialogue_policy, ranker
 
     started = time.perf_counter()
     for path in corpora:

@@ -1,0 +1,1 @@
+"""The front-ends: the `handover` command, the chat REPL, voice, benches."""

@@ -1,0 +1,1 @@
+"""Measuring the agent: evaluation corpora, simulated users, dialogue suites, the report."""

@@ -1,0 +1,1 @@
+"""Who carries a decision out: the robot protocol, text only, and the SAPIEN simulation."""
