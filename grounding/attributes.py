@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import pickle
 from dataclasses import dataclass, fields, replace
-from typing import Mapping, Protocol, Sequence
+from typing import Mapping, Sequence
 
 import cv2
 import numpy as np
@@ -27,6 +27,7 @@ from sklearn.linear_model import LogisticRegression
 from sklearn.pipeline import Pipeline, make_pipeline
 
 from grounding.catalog import Catalog, load_catalog
+from grounding.description import Reference
 from grounding.object_index import object_index
 from grounding.perception import DetectedObject
 from grounding.ranking import Query, Ranking, evidence, standardise
@@ -229,7 +230,7 @@ class WordModel:
     bias: float
     gate: Pipeline                        # P(a reference describes by attributes or places)
 
-    def heard(self, said: Said) -> bool:
+    def heard(self, said: Reference) -> bool:
         """Whether the utterance describes the object by attributes or places: the gate, learned
         from the attribute references against the plain training requests ("switch channels on
         the TV" is not a relation, "the one on the left" is a place)."""
@@ -383,15 +384,6 @@ def train(examples: Sequence[Example], classifiers: AttributeClassifiers, gate: 
 
 
 # -- from what was said to the model's input ------------------------------------------------------
-class Said(Protocol):
-    """A reference as nlu.references gives it (grounding does not import nlu)."""
-    words: tuple[str, ...]
-    lemmas: tuple[str, ...]
-    head: str | None
-    head_kind: str    # none, placeholder, adjective, name or noun
-    relations: tuple  # of objects with .words, .landmark (words) and .person
-
-
 _PHRASE_SCORES: dict[tuple[str, bytes], np.ndarray] = {}
 
 
@@ -428,7 +420,7 @@ def find_landmark(relation, objects: Sequence[DetectedObject], people: Mapping[s
     return Landmark(tuple(objects[best].centroid[:2]), best)
 
 
-def described(said: Said, objects: Sequence[DetectedObject], people: Mapping[str, tuple[float, float]],
+def described(said: Reference, objects: Sequence[DetectedObject], people: Mapping[str, tuple[float, float]],
               speaker: str, weights: np.ndarray) -> tuple[Described, np.ndarray | None]:
     """The model's reading of a reference, and the head noun's language scores (None without one)."""
     relations = []
@@ -457,7 +449,7 @@ def kind_match(head: str, objects: Sequence[DetectedObject]) -> np.ndarray:
     return np.array(out)
 
 
-def attribute_ranking(model: WordModel, said: Sequence[Said], language: Ranking,
+def attribute_ranking(model: WordModel, said: Sequence[Reference], language: Ranking,
                       objects: Sequence[DetectedObject], people: Mapping[str, tuple[float, float]],
                       speaker: str, weights: np.ndarray, prior: Ranking | None = None) -> Ranking | None:
     """The candidates of a language ranking re-ranked by what was said about their attributes
@@ -490,7 +482,7 @@ def attribute_ranking(model: WordModel, said: Sequence[Said], language: Ranking,
                    tuple(float(q[i]) for i in order))
 
 
-def gate_features(said: Said) -> dict[str, float]:
+def gate_features(said: Reference) -> dict[str, float]:
     """What the gate reads of a reference: its describing words, relation words, landmark kinds."""
     cues = {f"w:{w}": 1.0 for w in (*said.words, *said.lemmas)}
     if cues:
@@ -501,7 +493,7 @@ def gate_features(said: Said) -> dict[str, float]:
     return cues
 
 
-def train_gate(describing: Sequence[Said], plain: Sequence[Said]) -> Pipeline:
+def train_gate(describing: Sequence[Reference], plain: Sequence[Reference]) -> Pipeline:
     rows = [gate_features(s) for s in (*describing, *plain)]
     labels = [1] * len(describing) + [0] * len(plain)
     keep = [i for i, row in enumerate(rows) if row]
@@ -509,7 +501,7 @@ def train_gate(describing: Sequence[Said], plain: Sequence[Said]) -> Pipeline:
         [rows[i] for i in keep], [labels[i] for i in keep])
 
 
-def fit(cases, plain: Sequence[Said], weights: np.ndarray, fingerprint: str, progress=None) -> WordModel:
+def fit(cases, plain: Sequence[Reference], weights: np.ndarray, fingerprint: str, progress=None) -> WordModel:
     """The word model from training references: (what was said, perceived objects, people's
     positions, speaker, the object meant) per case, and its gate against references of plain
     requests; progress() is called after each case."""

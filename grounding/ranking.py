@@ -7,10 +7,12 @@ scores of all utterances about one request add up (Eq. 4, argmax); rejected obje
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
+from grounding.description import Reference
 from grounding.embeddings import encode, word_vector
 from grounding.object_index import ObjectIndex, object_index
 
@@ -34,6 +36,7 @@ class Query:
     sentence: str
     words: tuple[str, ...] = ()
     phrase: str = ""
+    reference: Reference = field(default_factory=Reference, compare=False)  # attributes, places
 
 
 @dataclass(frozen=True)
@@ -110,6 +113,14 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
     ])
 
 
+@lru_cache(maxsize=4096)
+def catalog_evidence(query: Query) -> np.ndarray:
+    """The evidence rows of every catalog object: an utterance's are computed once, however
+    many turns of its request rank it again."""
+    index = object_index()
+    return evidence(query, index.names, index)
+
+
 def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
     if not names:
         return Ranking((), (), ())
@@ -142,7 +153,7 @@ def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
     candidates = tuple(name for name in scene if name not in excluded)
     total = np.zeros(len(index.names))
     for query in queries:
-        total += standardise(evidence(query, index.names, index) @ weights)
+        total += standardise(catalog_evidence(query) @ weights)
     rows = [index.position(name) for name in candidates]
     return _ranking(list(candidates), total[rows] / max(len(queries), 1))
 

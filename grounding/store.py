@@ -1,9 +1,13 @@
 """Where the project's data and built artefacts live, and how files are written safely."""
 from __future__ import annotations
 
+import ast
+import hashlib
+import inspect
 import os
 import tempfile
 from pathlib import Path
+from types import ModuleType
 
 PROJECT_DIR = Path(__file__).resolve().parent.parent
 CORPORA_DIR = PROJECT_DIR / "corpora"
@@ -30,3 +34,18 @@ def write_atomic(path: Path, data: bytes) -> None:
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
+
+
+def code_digest(modules: tuple[ModuleType, ...]) -> str:
+    """A hash of what the modules' code does: their syntax trees without docstrings, so that an
+    edited comment or docstring does not rebuild the models built with them."""
+    digest = hashlib.sha256()
+    for module in modules:
+        tree = ast.parse(inspect.getsource(module))
+        for node in ast.walk(tree):
+            body = getattr(node, "body", None)
+            if isinstance(body, list) and body and isinstance(body[0], ast.Expr) \
+                    and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str):
+                node.body = body[1:] or [ast.Pass()]
+        digest.update(ast.dump(tree).encode())
+    return digest.hexdigest()

@@ -22,3 +22,6 @@ LIGHT_VERBS = frozenset({
 LINKING_VERBS = frozenset({"be", "feel", "get", "seem", "look", "become", "grow", "sound", "stay", "keep"})
 
 NEGATORS = frozenset({"not", "n't", "no", "never", "nothing"})
+
+# Closed-class words that refer by pointing ("give me this", "that one over there").
+DEMONSTRATIVES = frozenset({"this", "that", "these", "those", "here", "there"})

@@ -11,13 +11,13 @@ and the landmark rather than from the arcs alone.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 from spacy.tokens import Doc, Token
 
 from grounding.attributes import ROBOT_WORDS
 from grounding.catalog import load_catalog
+from grounding.description import Reference, Relation
 from grounding.targets import OTHER_PERSON_WORDS, SPEAKER_WORDS, resolve_person
 from nlu.lexicon import NEGATORS, PLACEHOLDERS
 from nlu.parse import parse
@@ -32,26 +32,6 @@ RECIPIENT_PREPS = frozenset({"to", "for"})   # "give it to me": the delivery per
 POINTING = frozenset({"it", "this", "that", "these", "those"})
 MAX_RELATION_WORDS = 5
 CLAUSE_POS = {"AUX", "PRON", "CCONJ", "SCONJ"}  # and infinitives: "something to eat with"
-
-
-@dataclass(frozen=True)
-class Relation:
-    words: tuple[str, ...]      # the relation's words, lower-case ("next", "to")
-    landmark: tuple[str, ...]   # what names the landmark ("laptop"; "me"; "furong")
-    person: bool = False        # the landmark is a person or the robot
-
-
-@dataclass(frozen=True)
-class Reference:
-    """The describing part of an utterance; empty when it describes nothing."""
-    words: tuple[str, ...] = ()     # lower-case, as said ("crimson", "parcel"; "on", "left")
-    lemmas: tuple[str, ...] = ()    # the same words' lemmas ("biggest" -> "big")
-    head: str | None = None         # the catalog name or kind it is said to be ("fruit", "hot dog")
-    relations: tuple[Relation, ...] = ()
-    head_kind: str = "none"         # what the head is (see _kind): tells "the long one" from "a long week"
-
-    def __bool__(self) -> bool:
-        return bool(self.words or self.relations)
 
 
 @lru_cache(maxsize=1)

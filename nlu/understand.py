@@ -3,17 +3,20 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from dataclasses import replace
 
 from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.tokens import Doc, Token
 
+from grounding.attributes import WordModel
 from grounding.targets import resolve_person
 from nlu import model as nlu_model
 from nlu.features import sentence_features
-from nlu.lexicon import LIGHT_VERBS, PLACEHOLDERS
+from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
+from nlu.references import recipient, references
 from nlu.rules import ITEM, TARGET, negated_tokens
-from nlu.understanding import ItemWords, Kind, RequestType, Understanding
+from nlu.understanding import Command, ItemWords, Kind, RequestType, Understanding
 
 MAX_ITEM_WORDS = 3
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
@@ -95,7 +98,10 @@ def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> 
 
 
 def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"),
-               speaker: str = "host") -> Understanding:
+               speaker: str = "host", words: WordModel | None = None) -> Understanding:
+    """Everything the later stages need of one utterance, from one parse. With the attribute
+    word model, an utterance the tagger finds no item in but that describes one ("the thing
+    nearest to me") has its describing words as item words."""
     users = tuple(users)
     text = clean(text if isinstance(text, str) else str(text))
     if not text:
@@ -103,6 +109,29 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     if not any(ch.isalpha() for ch in text):
         return _unknown(text, "there are no words in that")
     doc = parse(text)
+    said = references(doc, users)
+    u = replace(_understood(doc, text, users, speaker), reference=said,
+                deictic=any(t.lower_ in DEMONSTRATIVES for t in doc),
+                negative=any(t.lower_ in NEGATORS for t in doc))
+    return _described(u, users, speaker, words)
+
+
+def _described(u: Understanding, users: tuple[str, ...], speaker: str, words: WordModel | None) -> Understanding:
+    """What the utterance describes: the tagger misses some describing words ("the thing
+    nearest to me", "no, the one on the right"), which then are its item words; and a person
+    named only as a landmark ("the one closest to Furong") is not the recipient."""
+    said = u.reference
+    u = replace(u, target=recipient(u.target, said, users, speaker))
+    if u.item or words is None or not words.heard(said) or (
+            u.kind is Kind.COMMAND and u.command not in {Command.GIVE, Command.GRASP}):
+        return u
+    described = said.words + tuple(w for r in said.relations for w in (*r.words, *r.landmark))
+    kind = Kind.NO_INFO if u.kind in {Kind.NO, Kind.NO_INFO} else Kind.REQUEST
+    return replace(u, kind=kind, item=ItemWords(described, described, " ".join(described)),
+                   command=None, reason="")
+
+
+def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Understanding:
     model = nlu_model.load()
     if _looks_unknown(doc, model, users):
         return _unknown(text, "I only understand English, and I don't know those words")
@@ -128,7 +157,7 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
 
     command = None
     if intent.startswith("command:"):
-        kind, command = Kind.COMMAND, intent.split(":", 1)[1]
+        kind, command = Kind.COMMAND, Command(intent.split(":", 1)[1])
     else:
         kind = INTENT_KINDS[intent]
     if kind is Kind.NO and (item or target or negated_words):

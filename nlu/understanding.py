@@ -4,6 +4,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from enum import Enum
 
+from grounding.description import Reference
+
 
 class Kind(str, Enum):
     REQUEST = "request"
@@ -14,6 +16,21 @@ class Kind(str, Enum):
     NEVER_MIND = "never_mind"
     COMMAND = "command"
     UNKNOWN = "unknown"
+
+
+class Command(str, Enum):
+    """A direct robot command (kulecki 3.2); the values are the intent labels' suffixes."""
+    GIVE = "give"
+    GRASP = "grasp"
+    PUT_DOWN = "put_down"
+    GO_HOME = "go_home"
+    OPEN_GRIPPER = "open_gripper"
+    CLOSE_GRIPPER = "close_gripper"
+    SAVE_POSITION = "save_position"
+    RECORD_PROGRAM = "record_program"
+    EXECUTE_PROGRAM = "execute_program"
+    CLEAR_PROGRAM = "clear_program"
+    STOP = "stop"
 
 
 class RequestType(str, Enum):
@@ -43,6 +60,9 @@ class Understanding:
     item: ItemWords = field(default_factory=ItemWords)
     target: str | None = None      # the resolved user; None when the utterance names nobody
     negated: tuple[str, ...] = ()  # words the speaker ruled out ("not the fork")
-    command: str | None = None     # for Kind.COMMAND: grasp, go_home, open_gripper, ...
+    command: Command | None = None  # for Kind.COMMAND
     confidence: float = 1.0
     reason: str = ""               # for Kind.UNKNOWN: why, in plain words
+    reference: Reference = field(default_factory=Reference)  # what it says of attributes, places
+    deictic: bool = False          # it refers by pointing ("this", "that one", "there")
+    negative: bool = False         # it has a negator ("no", "not that one")

@@ -20,9 +20,11 @@ from pathlib import Path
 
 import numpy as np
 
-from sim.handover import SUCCESS_RADIUS, Held, HandoverFailed, HandoverSimulator, UnknownName
+from sim.handover import SUCCESS_RADIUS, HandoverSimulator, UnknownName
+from sim.layout import TABLE_X, TABLE_Y, _corners, _overlap
 from sim.program import Op, Step, run_program
-from sim.scene import HOME_QPOS, TABLE_X, TABLE_Y, _corners, _overlap
+from sim.scene import HOME_QPOS
+from sim.skills import HandoverFailed, Held
 
 FINGERS_OPEN = 0.075       # finger opening (m, both) at or above which the gripper counts as open
 PLACED_WITHIN = 0.03       # a put-down object rests within this of the spot (m)
@@ -57,6 +59,7 @@ class ArmSession:
 
     def __init__(self, sim: HandoverSimulator):
         self.sim = sim
+        self.skills = sim.skills
         self.held: Held | None = None
         self.waypoints: list[np.ndarray] = []
         self.halt = threading.Event()     # set from another thread: a running program stops
@@ -72,7 +75,7 @@ class ArmSession:
     # -- one step ---------------------------------------------------------------------------
     def run(self, step: Step) -> ArmResult:
         started = time.perf_counter()
-        self.sim.begin()
+        self.skills.begin()
         try:
             result = self._run(step)
         except UnknownName as exc:
@@ -111,10 +114,10 @@ class ArmSession:
         if item not in self.sim.table.item_names:
             return self._result(False, f"the {item} is not on the table")
         try:
-            self.sim.go_home()          # the head camera needs the arm out of its view
-            self.held = self.sim.pick_up(item)
+            self.skills.go_home()          # the head camera needs the arm out of its view
+            self.held = self.skills.pick_up(item)
         except HandoverFailed as exc:
-            self.sim.recover()
+            self.skills.recover()
             return self._result(False, str(exc))
         return self._result(True, f"{self.held.grasp.kind} grasp")
 
@@ -125,7 +128,7 @@ class ArmSession:
             raise UnknownName(f"unknown user: {to!r} (users: {', '.join(self.sim.users)})")
         held = self.held
         try:
-            self.sim.place(held, self.sim.palm_candidates(held, to), f"{to}'s palm")
+            self.skills.place(held, self.skills.palm_candidates(held, to), f"{to}'s palm")
         except HandoverFailed as exc:
             return self._failed_carry(exc)
         self.held = None
@@ -147,7 +150,7 @@ class ArmSession:
             return self._result(False, blocked)
         where = "where it was" if at is None else f"the spot ({xy[0]:.2f}, {xy[1]:.2f})"
         try:
-            self.sim.place(held, self.sim.table_candidates(held, xy), where)
+            self.skills.place(held, self.skills.table_candidates(held, xy), where)
         except HandoverFailed as exc:
             return self._failed_carry(exc)
         self.held = None
@@ -166,7 +169,7 @@ class ArmSession:
                 and TABLE_Y[0] + margin <= xy[1] <= TABLE_Y[1] - margin):
             return f"({xy[0]:.2f}, {xy[1]:.2f}) is not on the table"
         mine = _corners(xy, _yaw(held.origin), (held.extents[0] / 2 + pad, held.extents[1] / 2 + pad))
-        for det in self.sim.perceive():
+        for det in self.skills.perceive():
             if det.name == held.item or det.centroid[2] > 0.5:
                 continue
             theirs = _corners(det.centroid[:2], det.yaw, (det.extents[0] / 2, det.extents[1] / 2))
@@ -177,20 +180,20 @@ class ArmSession:
     def _failed_carry(self, exc: HandoverFailed) -> ArmResult:
         """A give or put-down that did not happen: still holding it, or it slipped."""
         held = self.held
-        if self.sim.still_holds(held):
+        if self.skills.still_holds(held):
             return self._result(False, f"{exc}; I am still holding the {held.item}")
         self.held = None
-        self.sim.recover()
+        self.skills.recover()
         self._pick_up_fallen(held)
         return self._result(False, str(exc))
 
     def _move(self, qpos: np.ndarray, there: str) -> ArmResult:
-        if self.sim.at(qpos):
+        if self.skills.at(qpos):
             return self._result(True, there)
         try:
-            self.sim.carry_to_qpos(qpos, self.held)
+            self.skills.carry_to_qpos(qpos, self.held)
         except HandoverFailed as exc:
-            if self.held is not None and not self.sim.still_holds(self.held):
+            if self.held is not None and not self.skills.still_holds(self.held):
                 self.held = None
             return self._result(False, str(exc))
         return self._result(True, "")
@@ -199,7 +202,7 @@ class ArmSession:
         if self.held is None and self._opening() >= FINGERS_OPEN:
             return self._result(True, "it was already open")
         held, self.held = self.held, None
-        self.sim.open_gripper()
+        self.skills.open_gripper()
         if held is None:
             return self._result(True, "")
         self.sim.table.step(150)           # the object drops
@@ -213,7 +216,7 @@ class ArmSession:
             return self._result(True, f"it is already closed on the {self.held.item}")
         if self._opening() < 0.005:
             return self._result(True, "it was already closed")
-        self.sim.close_gripper()
+        self.skills.close_gripper()
         return self._result(True, "")
 
     def _save(self) -> ArmResult:

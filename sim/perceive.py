@@ -2,7 +2,8 @@
 from __future__ import annotations
 
 from grounding.perception import DetectedObject, from_ground_truth, segment_objects
-from sim.scene import TABLE_X, TABLE_Y, TableScene
+from sim.layout import TABLE_X, TABLE_Y
+from sim.scene import TableScene
 
 
 def perceive(scene: TableScene, use_camera: bool | None = None) -> list[DetectedObject]:

@@ -1,4 +1,4 @@
-"""The speaker's pointing arm in the simulation: where the shoulder is, and the arm as a visual.
+"""The speaker's pointing arm in the simulation, as a visual (the shoulder is in sim/layout.py).
 
 The arm is a capsule ending at the fingertip along the (noisy) pointing ray, with a thin line on
 to a small marker where the ray meets the table (Kulecki et al. Fig. 8). All are visual only:
@@ -12,20 +12,11 @@ import numpy as np
 import sapien
 
 from grounding.gesture import ARM_LENGTH, Pointing
-from sim.scene import TABLE_X, TABLE_Y, User, body_xy
+from sim.layout import TABLE_X, TABLE_Y
 
-SHOULDER_Z = 0.57     # above the table top: a 1.6 m person at a 75 cm table
-SHOULDER_SIDE = 0.17  # the right shoulder, from the middle of the body
 ARM_RADIUS = 0.03
 SKIN = [0.85, 0.7, 0.6]
 MARKER = [0.1, 0.8, 0.2]
-
-
-def shoulder(user: User) -> tuple[float, float, float]:
-    """The user's right shoulder (the user faces the robot base)."""
-    bx, by = body_xy(user)
-    right = (-math.sin(user.angle), math.cos(user.angle))
-    return bx + SHOULDER_SIDE * right[0], by + SHOULDER_SIDE * right[1], SHOULDER_Z
 
 
 def _x_to(direction: np.ndarray) -> list[float]:

@@ -123,9 +123,11 @@ def test_dev_set_is_held_out_and_learnable():
 def test_dev_set_resolves_at_least_95_percent(words, ranker_model):
     from agent.evaluation import requests as evaluate
     from agent.evaluation.cases import eval_cases
+    from grounding.ground import GroundingModel
 
-    results = [evaluate.score(a, ranker_model.weights, words)
-               for a in evaluate.analyse(eval_cases(PROJECT / "corpora/dev/attributes.jsonl"))]
+    grounding = GroundingModel(ranker_model.weights, words)
+    results = [evaluate.score(a, grounding)
+               for a in evaluate.analyse(eval_cases(PROJECT / "corpora/dev/attributes.jsonl"), words)]
     summary = {row.type: row for row in evaluate.summarise(results)}
     assert summary["all"].top1 >= 0.95
     assert all(row.top1 >= 0.85 for row in summary.values())

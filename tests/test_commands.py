@@ -6,10 +6,10 @@ from pathlib import Path
 
 import pytest
 
-from agent.evaluation.cases import InputError
 from agent.dialogue.decision import Action, Refusal
+from agent.evaluation.cases import InputError
 from agent.evaluation.suites import load_file, load_suites, run_dialogue
-from agent.dialogue.manager import new_manager
+from agent.learning.artefacts import trained
 from sim.program import Op, Step
 
 PROJECT = Path(__file__).resolve().parent.parent
@@ -48,7 +48,7 @@ def test_the_suite_covers_every_command():
 
 @pytest.mark.parametrize("dialogue", SIM_DIALOGUES, ids=[d.id for d in SIM_DIALOGUES])
 def test_sim_dialogue(dialogue, robots):
-    result = run_dialogue(dialogue, robots=robots)
+    result = run_dialogue(dialogue, trained(), robots=robots)
     assert result.passed, result.explain()
 
 
@@ -133,7 +133,7 @@ def test_a_running_program_stops_when_told(arm):
 
 # -- the agent, text only (no simulation): same refusals, same program -------------------------
 def test_text_only_tracks_the_hand_and_the_program():
-    m = new_manager(("cup", "apple", "book"), ("host", "Furong"), "host")
+    m = trained().manager(("cup", "apple", "book"), ("host", "Furong"), "host")
     said = {}
     for text in ["put it down", "grasp the mug", "grab the book", "record a program", "give it to Furong",
                  "save this position", "stop", "execute the program", "clear the program"]:
@@ -150,7 +150,7 @@ def test_text_only_tracks_the_hand_and_the_program():
 
 
 def test_give_the_named_object_without_holding_it_is_still_a_request():
-    m = new_manager(("cup", "apple", "book"), ("host", "Furong"), "host")
+    m = trained().manager(("cup", "apple", "book"), ("host", "Furong"), "host")
     assert m.turn("give the cup to Furong").decision.action is Action.PROPOSE
     assert m.turn("yes").decision.action is Action.HAND_OVER
 

@@ -4,9 +4,10 @@ from pathlib import Path
 
 import pytest
 
-from agent.evaluation.cases import InputError
 from agent.cli.main import main
+from agent.evaluation.cases import InputError
 from agent.evaluation.suites import load_file, load_suites, run_dialogue
+from agent.learning.artefacts import trained
 
 PROJECT = Path(__file__).resolve().parent.parent
 SUITES = PROJECT / "corpora" / "dialogues"
@@ -25,7 +26,7 @@ def _case(dialogue):
 
 @pytest.mark.parametrize("dialogue", [_case(d) for d in DIALOGUES if not d.sim])  # sim: test_commands
 def test_dialogue(dialogue):
-    result = run_dialogue(dialogue)
+    result = run_dialogue(dialogue, trained())
     assert result.passed, result.explain()
 
 

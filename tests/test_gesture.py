@@ -6,14 +6,15 @@ import math
 import numpy as np
 import pytest
 
-from agent.evaluation.cases import InputError, eval_cases
 from agent.cli.main import main
+from agent.dialogue.world_view import layout_view
+from agent.evaluation.cases import InputError, eval_cases
 from agent.evaluation.suites import load_file, run_dialogue
-from agent.dialogue.manager import new_manager
-from agent.dialogue.world_view import GestureSpec, layout_view
+from agent.learning.artefacts import trained
 from grounding.fusion import Evidence, fuse
 from grounding.gesture import WIDTH, Pointing, point_towards, pointed
 from grounding.ranking import rank
+from grounding.view import GestureSpec
 
 SCENE = ("apple", "banana", "orange", "cup", "bottle", "book")
 USERS = ("host", "Furong")
@@ -106,16 +107,16 @@ def _say(manager, text, spec=None, seed=0):
 
 
 def test_give_me_this_needs_the_gesture():
-    manager = new_manager(SCENE, USERS, "host")
+    manager = trained().manager(SCENE, USERS, "host")
     turn = _say(manager, "give me this", GestureSpec(point_at="book"))
     # the tall bottle stands close to the book's line of sight: a choice question is fair too
     assert "book" in turn.decision.items[:1] and turn.decision.target == "host"
-    without = new_manager(SCENE, USERS, "host")
+    without = trained().manager(SCENE, USERS, "host")
     assert not _say(without, "give me this").decision.proposes  # words alone name nothing
 
 
 def test_the_fruit_over_there_between_two_fruits_then_the_other_one():
-    manager = new_manager(SCENE, USERS, "host", choice_gap=0.0)  # propose, never ask: the gesture is tested
+    manager = trained().with_choice_gap(0.0).manager(SCENE, USERS, "host")  # propose, never ask: the gesture is tested
     first = _say(manager, "the fruit over there", GestureSpec(point_to=(0.51, 0.28)))
     assert first.decision.item in {"apple", "banana"}
     other = _say(manager, "no, the other one")
@@ -123,7 +124,7 @@ def test_the_fruit_over_there_between_two_fruits_then_the_other_one():
 
 
 def test_put_it_down_there_stays_a_command():
-    manager = new_manager(SCENE, USERS, "host")
+    manager = trained().manager(SCENE, USERS, "host")
     turn = _say(manager, "put it down there", GestureSpec(point_to=(0.3, 0.0)))
     assert turn.understanding.kind.value == "command"
 
@@ -200,7 +201,7 @@ def test_dialogue_files_validate_pointing(tmp_path):
         load_file(path)
     path.write_text("- name: x\n  scene: [apple, cup]\n  turns:\n    - user: this one\n      point_at: cup\n"
                     "      expect: {proposes: cup}\n")
-    assert run_dialogue(load_file(path)[0]).passed
+    assert run_dialogue(load_file(path)[0], trained()).passed
 
 
 # -- the simulator --------------------------------------------------------------------------------

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import pytest
 
+from agent.cli import report_command
 from agent.evaluation import report
 from agent.evaluation.cases import InputError
 from grounding.store import CORPORA_DIR
@@ -34,7 +35,7 @@ window.addEventListener('load', function () {
 
 def _parser():
     parser = argparse.ArgumentParser(prog="handover")
-    report.register(parser.add_subparsers(dest="command"))
+    report_command.register(parser.add_subparsers(dest="command"))
     return parser
 
 

@@ -2,9 +2,10 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from agent.dialogue.manager import new_manager
+from agent.learning.artefacts import trained
 from nlu import Kind, Understanding, understand
 
 SCENE = ("bottle", "cup", "apple", "book", "banana", "scissors")
@@ -32,8 +33,8 @@ EXPLICIT = {
 
 @pytest.fixture(scope="module")
 def manager_factory():
-    new_manager(SCENE, USERS, "host")   # load the models once
-    return lambda: new_manager(SCENE, USERS, "host")
+    trained().manager(SCENE, USERS, "host")   # load the models once
+    return lambda: trained().manager(SCENE, USERS, "host")
 
 
 def _check_understanding(u) -> None:

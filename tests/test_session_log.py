@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from agent.dialogue.session_log import SessionLog, list_sessions, read_records, summarise
+from agent.dialogue.session_log import SessionLog, TurnRecord, list_sessions, read_records, summarise
 
 PROJECT = Path(__file__).resolve().parent.parent
 HANDOVER = str(PROJECT / ".venv" / "bin" / "handover")
@@ -76,12 +76,17 @@ def test_kill_9_leaves_a_readable_log(tmp_path):
     assert summary.mrr == 1.0 and summary.requests == 1 and summary.turns >= 2
 
 
+def _turn(number: int, user: str, rr: float | None) -> dict:
+    return TurnRecord(number, user, "request", None, (), None, (), None, "propose", (), None, None,
+                      None, "", rr, None, 0.0).to_json()
+
+
 def test_torn_last_line_is_skipped(tmp_path):
     log = SessionLog(tmp_path, {"scene": ["bottle", "apple"], "users": ["host"], "speaker": "host"})
-    log.append({"event": "turn", "turn": 1, "user": "I am thirsty", "rr": None})
-    log.append({"event": "turn", "turn": 2, "user": "yes", "rr": 0.5})
+    log.append(_turn(1, "I am thirsty", None))
+    log.append(_turn(2, "yes", 0.5))
     log.close()
-    whole = json.dumps({"event": "turn", "turn": 3, "user": "a book", "rr": 1.0})
+    whole = json.dumps(_turn(3, "a book", 1.0))
     with open(log.path, "a", encoding="utf-8") as handle:   # a crash in the middle of a write
         handle.write(whole[: len(whole) // 2])
 
@@ -95,7 +100,7 @@ def test_torn_last_line_is_skipped(tmp_path):
 
 def test_torn_line_with_invalid_utf8_is_skipped(tmp_path):
     log = SessionLog(tmp_path, {"scene": ["cup"], "users": ["host"], "speaker": "host"})
-    log.append({"event": "turn", "turn": 1, "user": "café ☕", "rr": 1.0})
+    log.append(_turn(1, "café ☕", 1.0))
     log.close()
     with open(log.path, "ab") as handle:   # cut in the middle of a multi-byte character
         handle.write('{"event": "turn", "user": "☕'.encode()[:-1])

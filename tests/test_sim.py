@@ -20,9 +20,11 @@ except AssetsMissing as exc:  # pragma: no cover - set-up problem, not a test fa
     pytest.skip(f"{exc}", allow_module_level=True)
 
 from grounding.perception import compare  # noqa: E402
-from sim.handover import HandoverSimulator, UnknownName, choose_grasp_kind, run_handover  # noqa: E402
+from sim.grasping import choose_grasp_kind  # noqa: E402
+from sim.handover import HandoverSimulator, UnknownName, run_handover  # noqa: E402
+from sim.layout import SECTOR_R  # noqa: E402
 from sim.perceive import perceive  # noqa: E402
-from sim.scene import SECTOR_R, TableScene, render_available  # noqa: E402
+from sim.scene import TableScene, render_available  # noqa: E402
 
 ITEMS = ["banana", "book", "cup", "apple", "remote", "donut"]
 PROJECT = Path(__file__).resolve().parent.parent

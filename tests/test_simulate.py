@@ -4,9 +4,10 @@ from pathlib import Path
 
 import pytest
 
-from agent.evaluation.cases import InputError
 from agent.cli.main import main
+from agent.evaluation.cases import InputError
 from agent.evaluation.simulated_user import read_episodes, run_episode
+from agent.learning.artefacts import trained
 
 EPISODES = [
     {"id": "s1", "scene": ["apple", "orange", "banana", "bottle", "book"], "users": ["host", "Furong"],
@@ -46,7 +47,7 @@ def test_simulate_output_shape(tmp_path, capsys):
 
 def test_wrong_person_gets_its_for(tmp_path):
     (episode,) = read_episodes(_write(tmp_path / "ep.jsonl", [EPISODES[1]]))
-    result = run_episode(episode)
+    result = run_episode(episode, trained())
     users = [t["user"] for t in result.turns]
     assert users[0] == "Could I have the book?"
     assert "no, it's for Furong" in users
@@ -57,7 +58,7 @@ def test_hint_then_plain_no(tmp_path):
     (episode,) = read_episodes(_write(tmp_path / "ep.jsonl", [dict(
         EPISODES[0], id="h", scene=["apple", "banana", "orange", "cup", "book"], goal="book",
         opening="I'd like the apple", hints=["no, something else"])]))
-    result = run_episode(episode)
+    result = run_episode(episode, trained())
     users = [t["user"] for t in result.turns]
     assert users[:3] == ["I'd like the apple", "no, something else", "no"]
 

@@ -32,6 +32,7 @@ from collections import Counter
 from pathlib import Path
 
 from grounding.embeddings import forget_sentences
+from grounding.ranking import catalog_evidence
 from grounding.store import CORPORA_DIR, PROJECT_DIR
 
 TARGETS = {"warm_turn_p95_ms": 25.0, "cold_start_s": 8.0, "eval_instructions_per_s": 200.0}
@@ -115,6 +116,12 @@ def cold_start(repeats: int) -> dict:
             "failed_runs": sum(r["first_reply_s"] is None for r in runs)}
 
 
+def _forget() -> None:
+    """Empty the in-memory sentence and evidence caches: a repeat meets its sentences afresh."""
+    forget_sentences()
+    catalog_evidence.cache_clear()
+
+
 def _r(x, digits):
     return None if x is None else round(x, digits)
 
@@ -123,18 +130,19 @@ def _r(x, digits):
 
 def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
     from agent.evaluation.cases import eval_cases
-    from agent.dialogue.manager import new_manager
+    from agent.learning.artefacts import trained
+    learned = trained()
     cases = eval_cases(DEV)
     step = max(1, len(cases) // n)
     chosen = cases[::step][:n]
     for case in chosen[:20]:   # warm-up: models loaded, caches filled
-        new_manager(case.scene, case.users, case.speaker).turn(case.text)
+        learned.manager(case.scene, case.users, case.speaker).turn(case.text)
     p50s, p95s, means = [], [], []
     for _ in range(repeats):
-        forget_sentences()  # each repeat meets its sentences as new input
+        _forget()  # each repeat meets its sentences as new input
         times = []
         for case in chosen:
-            manager = new_manager(case.scene, case.users, case.speaker)
+            manager = learned.manager(case.scene, case.users, case.speaker)
             t0 = time.perf_counter()
             manager.turn(case.text)
             times.append((time.perf_counter() - t0) * 1000)
@@ -149,14 +157,14 @@ def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
 def eval_throughput(repeats: int) -> dict:
     from agent.evaluation import requests as evaluate
     from agent.evaluation.cases import eval_cases
-    from agent.learning.artefacts import ranker
+    from agent.learning.artefacts import trained
     cases = eval_cases(DEV)
-    weights = ranker().weights
+    grounding = trained().grounding
     rates = []
     for _ in range(repeats):
-        forget_sentences()
+        _forget()
         t0 = time.perf_counter()
-        results = [evaluate.score(a, weights) for a in evaluate.analyse(cases)]
+        results = [evaluate.score(a, grounding) for a in evaluate.analyse(cases, grounding.words)]
         rates.append(len(results) / (time.perf_counter() - t0))
     return {"instructions": len(cases), "per_s": round(_median(rates), 1),
             "runs_per_s": [round(x, 1) for x in rates]}
@@ -164,14 +172,16 @@ def eval_throughput(repeats: int) -> dict:
 
 def episode_throughput(repeats: int) -> dict:
     from agent.evaluation.simulated_user import read_episodes, run_episode
+    from agent.learning.artefacts import trained
+    learned = trained()
     episodes = read_episodes(EPISODES)
-    who = "agent/simulate.py"
+    who = "agent/evaluation/simulated_user.py"
     rates = []
     for _ in range(repeats):
-        forget_sentences()
+        _forget()
         t0 = time.perf_counter()
         for episode in episodes:
-            run_episode(episode)
+            run_episode(episode, learned)
         rates.append(len(episodes) / (time.perf_counter() - t0))
     return {"episodes": len(episodes), "user": who, "per_s": round(_median(rates), 1),
             "runs_per_s": [round(x, 1) for x in rates]}
@@ -219,18 +229,12 @@ def peak_memory_mb() -> dict:
 
 # ---- profiling a missed target ------------------------------------------------------------
 
+# py-spy samples the very functions the figures come from
 _PROFILE_SNIPPETS = {
-    "eval": ("from agent.evaluation import requests as evaluate\nfrom agent.evaluation.cases import eval_cases\n"
-             "from agent.learning.artefacts import ranker\nw = ranker().weights\n"
-             f"c = eval_cases({str(DEV)!r})\n"
-             "[evaluate.score(a, w) for a in evaluate.analyse(c)]\n"),
-    "warm_turn": ("from agent.evaluation.cases import eval_cases\nfrom agent.dialogue.manager import new_manager\n"
-                  f"c = eval_cases({str(DEV)!r})\n"
-                  "for _ in range(3):\n"
-                  "    for x in c[::3]:\n"
-                  "        new_manager(x.scene, x.users, x.speaker).turn(x.text)\n"),
-    "cold_start": ("from agent.dialogue.manager import new_manager\n"
-                   f"new_manager(tuple({COLD_ITEMS!r}.split(',')), ('host','Furong'), 'host')"
+    "eval": "from agent.cli.bench import eval_throughput\neval_throughput(1)\n",
+    "warm_turn": "from agent.cli.bench import warm_turns\nwarm_turns(3)\n",
+    "cold_start": ("from agent.learning.artefacts import trained\n"
+                   f"trained().manager(tuple({COLD_ITEMS!r}.split(',')), ('host','Furong'), 'host')"
                    ".turn('I am thirsty')\n"),
 }
 

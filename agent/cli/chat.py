@@ -13,8 +13,8 @@ import io
 import os
 import sys
 import time
-from concurrent.futures import ThreadPoolExecutor
 import unicodedata
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from rich.console import Console
@@ -219,7 +219,8 @@ class Chat:
 
     def point(self, words: list[str]) -> None:
         """/point ITEM or /point X Y: the speaker points there, with a few degrees of noise."""
-        from agent.dialogue.world_view import GestureSpec, table_error
+        from agent.dialogue.world_view import table_error
+        from grounding.view import GestureSpec
 
         if not words:
             self.note("usage: /point ITEM, or /point X Y for a spot on the table in metres (see /scene)")
@@ -239,8 +240,12 @@ class Chat:
                 self.note(f"can't point there: {problem}")
                 return
             spec = GestureSpec(point_to=(x, y), noise_deg=POINT_NOISE_DEG)
+        view = self.manager.look()
+        if view is None:
+            self.note("can't point: the objects could not be laid out on the table")
+            return
         try:
-            self.gesture = self.manager.look().point(self.session.speaker, spec, self.rng)
+            self.gesture = view.point(self.session.speaker, spec, self.rng)
         except ValueError as exc:  # the item is not where the camera can see it
             self.note(str(exc))
             return
@@ -311,9 +316,8 @@ def _read_line(interactive: bool) -> str:
 
 
 def _build(args, console: Console, scene, users, speaker):
-    """(manager, robot, robot kind, notices): loads everything before the first prompt."""
-    from agent.dialogue.manager import DialogueManager, Session, new_manager
-    from agent.robots.protocol import TextOnly
+    """(learned parameters, robot, robot kind, notices): loads everything before the first prompt."""
+    from agent.learning.artefacts import trained
 
     notices: list[str] = []
     robot, kind = None, "text"
@@ -323,11 +327,10 @@ def _build(args, console: Console, scene, users, speaker):
             robot, kind = SimRobot(scene, users, background=True), "sim"
         except SimUnavailable as exc:
             notices.append(f"{exc}; text only")
-    manager = new_manager(scene, users, speaker, robot=TextOnly())
+    learned = trained()
     # spaCy, the CRF and MiniLM load on first use: do that now, on a scratch session
     try:
-        scratch = DialogueManager(Session(scene, users, speaker), manager.weights, manager.policy)
-        scratch.turn("I would like something to drink")
+        learned.manager(scene, users, speaker).turn("I would like something to drink")
     except Exception:  # noqa: BLE001 - only a warm-up; the first real turn reports any problem
         pass
     if robot is not None:
@@ -340,11 +343,7 @@ def _build(args, console: Console, scene, users, speaker):
             notices.append(f"{exc}; text only")
             robot.close()
             robot, kind = None, "text"
-    manager.robot = robot or TextOnly()
-    if robot is not None:  # point into what the robot's camera sees
-        from agent.dialogue.world_view import perceived_view
-        manager.look = lambda: perceived_view(robot.perceive(), users)
-    return manager, robot, kind, notices
+    return learned, robot, kind, notices
 
 
 def run_chat(args) -> int:
@@ -384,15 +383,19 @@ def run_chat(args) -> int:
         if console.is_terminal and not pending.done():
             label = "loading... (language models" + ("" if getattr(args, "no_sim", False) else ", simulation") + ")"
             with console.status(label, spinner="dots"):
-                manager, robot, kind, notices = pending.result()
+                learned, robot, kind, notices = pending.result()
         else:
-            manager, robot, kind, notices = pending.result()
+            learned, robot, kind, notices = pending.result()
         loaded_s = time.perf_counter() - started
         from agent.dialogue.session_log import SessionLog, sessions_dir
         log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
                          {"scene": list(scene), "users": list(users), "speaker": speaker,
                           "robot": kind, "rendering": bool(robot and robot.rendering)})
-        manager.session.log = log
+        look = None
+        if robot is not None:  # point into what the robot's camera sees
+            from agent.dialogue.world_view import perceived_view
+            look = lambda: perceived_view(robot.perceive(), users)  # noqa: E731
+        manager = learned.manager(scene, users, speaker, robot=robot, log=log, look=look)
         if robot is not None and robot.rendering:
             robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
         chat = Chat(console, manager, log, kind, robot)

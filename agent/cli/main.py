@@ -22,23 +22,23 @@ def _eval(args) -> int:
     from rich.console import Console
     from rich.progress import Progress
 
+    from agent.cli.tables import eval_table
     from agent.evaluation import requests as evaluate
     from agent.evaluation.cases import eval_cases
-    from agent.learning.artefacts import attribute_model, ranker
-    from agent.cli.tables import eval_table
+    from agent.learning.artefacts import trained
 
     if not 1 <= args.draws <= MAX_DRAWS:
         raise InputError(f"--draws must be from 1 to {MAX_DRAWS}")
     cases = eval_cases(Path(args.corpus))
-    model, words = ranker(), attribute_model()
+    grounding = trained().grounding
     with Progress(transient=True, disable=args.quiet) as progress:
-        analyses = evaluate.analyse(cases, progress)
-    results = [evaluate.score(a, model.weights, words) for a in analyses]
+        analyses = evaluate.analyse(cases, grounding.words, progress)
+    results = [evaluate.score(a, grounding) for a in analyses]
     if args.out:
         evaluate.write_predictions(results, Path(args.out))
     Console().print(eval_table(evaluate.summarise(results), title=f"handover eval {args.corpus}"))
     if args.modes or args.calibrate:
-        return _modes(args, analyses, model.weights)
+        return _modes(args, analyses, grounding.weights)
     return 0
 
 
@@ -63,7 +63,8 @@ def _modes(args, analyses, weights) -> int:
 def _train(args) -> int:
     from rich.console import Console
 
-    from agent.learning.artefacts import attribute_model, dialogue_policy, ranker as load_ranker, train_all
+    from agent.learning.artefacts import attribute_model, dialogue_policy, train_all
+    from agent.learning.artefacts import ranker as load_ranker
 
     if args.if_needed:
         load_ranker()  # builds only what is missing or stale, with a notice
@@ -87,8 +88,8 @@ def _train(args) -> int:
 def _sessions(args) -> int:
     from rich.console import Console
 
-    from agent.dialogue.session_log import list_sessions, sessions_dir
     from agent.cli.tables import sessions_table
+    from agent.dialogue.session_log import list_sessions, sessions_dir
 
     directory = sessions_dir(args.dir)
     found = list_sessions(directory)
@@ -106,12 +107,14 @@ def _chat(args) -> int:
 
 def _dialogues(args) -> int:
     from agent.evaluation.suites import run_suites
-    return run_suites([Path(p) for p in args.paths], verbose=args.verbose)
+    from agent.learning.artefacts import trained
+    return run_suites([Path(p) for p in args.paths], trained(), verbose=args.verbose)
 
 
 def _simulate(args) -> int:
     from agent.evaluation.simulated_user import run_episodes
-    return run_episodes(Path(args.episodes), Path(args.out) if args.out else None)
+    from agent.learning.artefacts import trained
+    return run_episodes(Path(args.episodes), trained(), Path(args.out) if args.out else None)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -120,7 +123,10 @@ def build_parser() -> argparse.ArgumentParser:
         description="A robot assistant that works out which object you want and hands it over.")
     parser.add_argument("--version", action="version", version=f"handover {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    from agent.cli import voice, voice_bench  # light: the voice extra loads only when used
+    from agent.cli import (  # light: the voice extra loads only when used
+        voice,
+        voice_bench,
+    )
 
     chat = sub.add_parser("chat", help="talk to the robot (the main job)")
     chat.add_argument("--categories", help="scene = every item of these categories, e.g. food,kitchen,indoor")
@@ -164,7 +170,7 @@ def build_parser() -> argparse.ArgumentParser:
     sessions.set_defaults(handler=_sessions)
 
     from agent.cli import bench, sim_command
-    from agent.evaluation import report
+    from agent.cli import report_command as report
 
     report.register(sub)
     bench.register(sub)

@@ -5,8 +5,8 @@ import time
 
 from rich.table import Table
 
-from agent.evaluation.requests import TypeSummary
 from agent.dialogue.session_log import SessionSummary
+from agent.evaluation.requests import TypeSummary
 
 
 def eval_table(rows: list[TypeSummary], title: str) -> Table:

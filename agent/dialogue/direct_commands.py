@@ -14,15 +14,16 @@ from typing import Callable
 
 from agent.dialogue.decision import Action, Decision, Outcome, Refusal
 from agent.dialogue.policy import Policy
-from agent.robots.protocol import Robot
+from agent.dialogue.robot import Robot
 from grounding.ranking import Ranking, named
-from nlu import Kind, Understanding
+from nlu import Command, Kind, Understanding
 from sim.program import Op, Step
 
-ARM_OPS = {"put_down": Op.PUT_DOWN, "go_home": Op.GO_HOME, "open_gripper": Op.OPEN_GRIPPER,
-           "close_gripper": Op.CLOSE_GRIPPER, "save_position": Op.SAVE_POSITION}
-PROGRAM_ACTIONS = {"record_program": Action.RECORD, "execute_program": Action.EXECUTE,
-                   "clear_program": Action.CLEAR, "stop": Action.STOP}
+ARM_OPS = {Command.PUT_DOWN: Op.PUT_DOWN, Command.GO_HOME: Op.GO_HOME,
+           Command.OPEN_GRIPPER: Op.OPEN_GRIPPER, Command.CLOSE_GRIPPER: Op.CLOSE_GRIPPER,
+           Command.SAVE_POSITION: Op.SAVE_POSITION}
+PROGRAM_ACTIONS = {Command.RECORD_PROGRAM: Action.RECORD, Command.EXECUTE_PROGRAM: Action.EXECUTE,
+                   Command.CLEAR_PROGRAM: Action.CLEAR, Command.STOP: Action.STOP}
 COMMAND_ACTIONS = frozenset({Action.ARM, Action.RECORD, Action.EXECUTE, Action.CLEAR, Action.STOP})
 
 
@@ -52,7 +53,7 @@ def is_command(u: Understanding, context: Context) -> bool:
     """Direct commands, and "give it to Furong" about what the hand holds. "Give the cup to
     Furong" without the cup in hand stays a request (proposed, then handed over), and so does a
     bare "give it to me" that answers an open offer."""
-    if u.kind is Kind.COMMAND and u.command != "give":
+    if u.kind is Kind.COMMAND and u.command is not Command.GIVE:
         return True
     if u.kind is Kind.NO_INFO:  # "give it to Furong" reads like "(no,) for Furong"
         return not u.item and u.target is not None and not context.offer_open
@@ -65,10 +66,10 @@ def is_command(u: Understanding, context: Context) -> bool:
 
 
 def decide(u: Understanding, context: Context) -> Decision:
-    command = u.command or "give"   # a bare "give it to Furong" is understood as NO_INFO
-    if command == "grasp":
+    command = u.command or Command.GIVE   # a bare "give it to Furong" is understood as NO_INFO
+    if command is Command.GRASP:
         return _grasp(u, context)
-    if command == "give":
+    if command is Command.GIVE:
         if context.held is None:
             return Decision(Action.REFUSE, refusal=Refusal.NOT_HOLDING)
         to = u.target or context.speaker

@@ -5,6 +5,8 @@ import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from grounding.store import write_atomic
+
 MAX_OFFERS = 6
 
 
@@ -18,7 +20,6 @@ class Policy:
     max_offers: int = MAX_OFFERS
 
     def save(self, path: Path) -> None:
-        from grounding.store import write_atomic
         write_atomic(path, json.dumps(asdict(self), indent=2).encode())
 
     @classmethod

@@ -1,10 +1,10 @@
 """What the agent says, and what a turn leaves in the session log."""
 from __future__ import annotations
 
-from agent.dialogue.decision import Action, Decision, Outcome, Refusal, Turn
+from agent.dialogue.decision import Action, Decision, Outcome, Refusal
 from agent.dialogue.state import RequestState
-from sim.program import Op
 from nlu import Understanding
+from sim.program import Op
 
 
 def person(user: str | None, speaker: str) -> str:
@@ -106,29 +106,3 @@ def _stop(decision: Decision, outcome: Outcome | None, speaker: str) -> str:
 COMMAND_REPLIES = {Action.ARM: _arm, Action.RECORD: _record, Action.EXECUTE: _execute,
                    Action.CLEAR: _clear, Action.STOP: _stop,
                    Action.REFUSE: lambda d, outcome, speaker: REFUSALS[d.refusal](d)}
-
-
-def log_record(turn: Turn, seconds: float, mrr: float | None) -> dict:
-    u, ranking = turn.understanding, turn.ranking
-    return {
-        "event": "turn",
-        "turn": turn.number,
-        "user": turn.user,
-        "kind": u.kind.value,
-        "request_type": u.request_type.value if u.request_type else None,
-        "item_words": list(u.item.words),
-        "target": u.target,
-        "negated": list(u.negated),
-        "ranking": [[name, round(score, 4)] for name, score in zip(ranking.items, ranking.scores)]
-        if ranking else None,
-        "action": turn.decision.action.value,
-        "items": list(turn.decision.items),
-        "to": turn.decision.target,
-        "command": turn.decision.command,
-        "outcome": {"success": turn.outcome.success, "detail": turn.outcome.detail}
-        if turn.outcome else None,
-        "reply": turn.reply,
-        "rr": turn.closed_rr,
-        "session_mrr": mrr,
-        "seconds": round(seconds, 4),
-    }

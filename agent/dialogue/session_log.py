@@ -6,9 +6,10 @@ import json
 import os
 import time
 import uuid
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
+from agent.dialogue.decision import Turn
 from grounding.store import PROJECT_DIR
 
 
@@ -30,6 +31,9 @@ class SessionLog:
         self._handle.flush()
         os.fsync(self._handle.fileno())
 
+    def append_turn(self, turn: Turn, seconds: float, mrr: float | None) -> None:
+        self.append(TurnRecord.of(turn, seconds, mrr).to_json())
+
     def close(self) -> None:
         if not self._handle.closed:
             self._handle.close()
@@ -44,6 +48,7 @@ class SessionSummary:
     requests: int
     mrr: float | None
     scene: tuple[str, ...]
+    rrs: tuple[float, ...] = ()      # the reciprocal rank of each closed request
 
 
 def read_records(path: Path) -> list[dict]:
@@ -63,11 +68,12 @@ def summarise(path: Path) -> SessionSummary | None:
     if not records or records[0].get("event") != "start":
         return None
     start = records[0]
-    rrs = [r["rr"] for r in records if r.get("event") == "turn" and r.get("rr") is not None]
+    turns = [t for t in map(TurnRecord.from_json, records) if t is not None]
+    rrs = tuple(float(t.rr) for t in turns if t.rr is not None)
     return SessionSummary(
         id=start.get("session", path.stem), path=path, started=start.get("time", 0.0),
-        turns=sum(r.get("event") == "turn" for r in records), requests=len(rrs),
-        mrr=sum(rrs) / len(rrs) if rrs else None, scene=tuple(start.get("scene", ())))
+        turns=len(turns), requests=len(rrs), mrr=sum(rrs) / len(rrs) if rrs else None,
+        scene=tuple(start.get("scene", ())), rrs=rrs)
 
 
 def list_sessions(directory: Path) -> list[SessionSummary]:
@@ -75,3 +81,56 @@ def list_sessions(directory: Path) -> list[SessionSummary]:
         return []
     found = (summarise(p) for p in sorted(directory.glob("*.jsonl")))
     return [s for s in found if s is not None]
+
+
+@dataclass(frozen=True)
+class TurnRecord:
+    """One turn as the log keeps it: the schema `sessions` and `report` read back."""
+    turn: int
+    user: str                      # what was said
+    kind: str
+    request_type: str | None
+    item_words: tuple[str, ...]
+    target: str | None
+    negated: tuple[str, ...]
+    ranking: tuple[tuple[str, float], ...] | None
+    action: str
+    items: tuple[str, ...]
+    to: str | None
+    command: str | None
+    outcome: dict | None           # {"success": bool, "detail": str}
+    reply: str
+    rr: float | None               # set when the turn closed a request
+    session_mrr: float | None
+    seconds: float
+
+    @classmethod
+    def of(cls, turn: Turn, seconds: float, mrr: float | None) -> "TurnRecord":
+        u, ranking = turn.understanding, turn.ranking
+        return cls(
+            turn=turn.number, user=turn.user, kind=u.kind.value,
+            request_type=u.request_type.value if u.request_type else None,
+            item_words=u.item.words, target=u.target, negated=u.negated,
+            ranking=tuple((name, round(score, 4)) for name, score in zip(ranking.items, ranking.scores))
+            if ranking else None,
+            action=turn.decision.action.value, items=turn.decision.items, to=turn.decision.target,
+            command=turn.decision.command,
+            outcome={"success": turn.outcome.success, "detail": turn.outcome.detail} if turn.outcome else None,
+            reply=turn.reply, rr=turn.closed_rr, session_mrr=mrr, seconds=round(seconds, 4))
+
+    def to_json(self) -> dict:
+        return {"event": "turn", **asdict(self)}
+
+    @classmethod
+    def from_json(cls, record: dict) -> "TurnRecord | None":
+        """The record read back; None when it is not a whole turn record of this schema."""
+        if record.get("event") != "turn":
+            return None
+        try:
+            turn = cls(**{f.name: record[f.name] for f in fields(cls)})
+        except (KeyError, TypeError):
+            return None
+        rr = turn.rr
+        if rr is not None and (isinstance(rr, bool) or not isinstance(rr, (int, float)) or not 0 <= rr <= 1):
+            return None
+        return turn

@@ -1,65 +1,29 @@
-"""The agent's view of the table: the perceived objects and where the people stand.
+"""The agent's view of the table (grounding.view.SceneView), as the world gives it.
 
 With the simulator the objects come from its camera perception (its ground truth when it cannot
 render); without it (--no-sim, eval, dialogue suites) from the same seeded layout the simulator
-builds, so text-only chats, evaluation and pointing share one geometry. A described gesture
-("point at the apple", "point at x, y on the table", with some noise) becomes a pointing ray here.
+builds, so text-only chats, evaluation and pointing share one geometry.
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 from functools import lru_cache
 
-import numpy as np
-
 from grounding.catalog import load_catalog
-from grounding.gesture import Pointing, point_towards
-from grounding.perception import DetectedObject, from_ground_truth
-
-MAX_NOISE_DEG = 45.0
-Vector = tuple[float, float, float]
-
-
-@dataclass(frozen=True)
-class GestureSpec:
-    """A described pointing gesture: at an item, or at a spot (x, y) on the table, in metres."""
-    point_at: str | None = None
-    point_to: tuple[float, float] | None = None
-    noise_deg: float = 0.0
-
-    def describe(self) -> str:
-        where = f"the {self.point_at}" if self.point_at else f"({self.point_to[0]:.2f}, {self.point_to[1]:.2f})"
-        return f"pointing at {where}" + (f" ± {self.noise_deg:g}°" if self.noise_deg else "")
-
-
-@dataclass(frozen=True)
-class SceneView:
-    objects: tuple[DetectedObject, ...]
-    shoulders: tuple[tuple[str, Vector], ...]   # (user, the shoulder they point from)
-
-    def find(self, name: str) -> DetectedObject | None:
-        return next((o for o in self.objects if o.name == name), None)
-
-    def shoulder(self, user: str) -> Vector:
-        return next(s for name, s in self.shoulders if name == user)
-
-    def point(self, user: str, spec: GestureSpec, rng: np.random.Generator) -> Pointing:
-        """The user's pointing ray for a described gesture; ValueError if its item is not seen."""
-        if spec.point_at is not None:
-            seen = self.find(spec.point_at)
-            if seen is None:
-                raise ValueError(f"I can't see the {spec.point_at} on the table")
-            target = seen.centroid
-        else:
-            target = (*spec.point_to, 0.0)
-        return point_towards(self.shoulder(user), target, spec.noise_deg, rng)
+from grounding.perception import from_ground_truth
+from grounding.view import SceneView, Vector
+from sim.layout import (
+    TABLE_X,
+    TABLE_Y,
+    ObjectTruth,
+    sample_layout,
+    shoulder,
+    user_layout,
+)
 
 
 def table_error(x: float, y: float) -> str | None:
     """Why (x, y) is not a spot on the table top, or None."""
-    from sim.scene import TABLE_X, TABLE_Y
-
     if not (math.isfinite(x) and math.isfinite(y)):
         return "the spot must be two finite numbers"
     if not (TABLE_X[0] <= x <= TABLE_X[1] and TABLE_Y[0] <= y <= TABLE_Y[1]):
@@ -69,9 +33,6 @@ def table_error(x: float, y: float) -> str | None:
 
 
 def _shoulders(users: tuple[str, ...]) -> tuple[tuple[str, Vector], ...]:
-    from sim.pointing import shoulder
-    from sim.scene import user_layout
-
     return tuple((u.name, shoulder(u)) for u in user_layout(users))
 
 
@@ -89,11 +50,15 @@ def layout_view(scene: tuple[str, ...], users: tuple[str, ...], seed: int = 0) -
     return view
 
 
+def seen_layout(scene: tuple[str, ...], users: tuple[str, ...], seed: int = 0) -> SceneView | None:
+    """The layout's view, or None when the sampler cannot place every object."""
+    view = _layout_view(scene, users, seed)
+    return None if isinstance(view, str) else view
+
+
 @lru_cache(maxsize=64)
 def _layout_view(scene: tuple[str, ...], users: tuple[str, ...], seed: int) -> SceneView | str:
     """The view, or why there is none: a failed layout takes seconds, so it is remembered too."""
-    from sim.scene import ObjectTruth, sample_layout, user_layout
-
     catalog = load_catalog()
     items = [catalog.item(name) for name in scene]
     try:

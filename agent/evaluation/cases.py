@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 from grounding.catalog import load_catalog
 
 if TYPE_CHECKING:  # scene_view pulls in OpenCV: only load it when a file has gestures
-    from agent.dialogue.world_view import GestureSpec
+    from grounding.view import GestureSpec
 
 MAX_FILE_BYTES = 50_000_000
 
@@ -91,7 +91,8 @@ def check_people(users: tuple[str, ...], speaker: str, where: str) -> None:
 
 def gesture_spec(raw, where: str, scene: tuple[str, ...]) -> GestureSpec:
     """A described pointing gesture: {"point_at": ITEM} or {"point_to": [x, y]}, and "noise_deg"."""
-    from agent.dialogue.world_view import MAX_NOISE_DEG, GestureSpec, table_error
+    from agent.dialogue.world_view import table_error
+    from grounding.view import MAX_NOISE_DEG, GestureSpec
 
     example = '{"point_at": "apple", "noise_deg": 5} or {"point_to": [0.4, 0.1]}'
     if not isinstance(raw, dict):

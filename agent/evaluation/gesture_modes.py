@@ -20,10 +20,13 @@ from itertools import product
 import numpy as np
 from rich.table import Table
 
-from agent.evaluation.requests import Analysis, language_ranking
+from agent.dialogue.world_view import layout_view
+from agent.evaluation.requests import Analysis
 from grounding.fusion import EPSILON, floored_sum
 from grounding.gesture import WIDTH, Pointing, Width, likelihood
+from grounding.ground import GroundingModel, ground
 from grounding.ranking import Ranking
+from grounding.view import SceneView
 
 MODES = ("language", "gesture", "combined")
 BASES_DEG = (2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0)
@@ -43,26 +46,28 @@ class Prepared:
         return self.analysis.case.gesture.noise_deg
 
 
-def _rays(analysis: Analysis, draws: int) -> list[Pointing]:
-    """The case's ray, then draws - 1 more of the same gesture, each seeded by the case id and draw."""
-    from agent.dialogue.world_view import layout_view
-
+def _rays(view: SceneView, analysis: Analysis, draws: int) -> list[Pointing]:
+    """The case's ray (as eval points it), then draws - 1 more of the same gesture, each seeded by
+    the case id and draw."""
     case = analysis.case
-    view = layout_view(case.scene, case.users, case.seed)
     seed = zlib.crc32(case.id.encode())
-    return [analysis.pointing, *(view.point(case.speaker, case.gesture, np.random.default_rng([seed, i]))
-                                 for i in range(1, draws))]
+    return [view.point(case.speaker, case.gesture, np.random.default_rng(seed)),
+            *(view.point(case.speaker, case.gesture, np.random.default_rng([seed, i])) for i in range(1, draws))]
 
 
 def prepare(analyses: list[Analysis], weights: np.ndarray, draws: int = 1) -> list[Prepared]:
+    """The cases with a gesture: their language-only ranking and their rays' angles."""
     out = []
     for analysis in analyses:
-        if analysis.pointing is None:
+        case, request = analysis.case, analysis.request
+        if case.gesture is None:
             continue
-        language = language_ranking(analysis, weights)
-        where = {o.name: o.centroid for o in analysis.seen}
+        language = ground(request.queries, case.scene, GroundingModel(weights), case.speaker,
+                          excluded=request.rejected)
+        view = layout_view(case.scene, case.users, case.seed)
+        where = {o.name: o.centroid for o in view.objects}
         points = np.array([where[n] for n in language.items])
-        out.append(Prepared(analysis, language, np.array([ray.angles(points) for ray in _rays(analysis, draws)])))
+        out.append(Prepared(analysis, language, np.array([ray.angles(points) for ray in _rays(view, analysis, draws)])))
     return out
 
 

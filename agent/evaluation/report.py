@@ -14,15 +14,22 @@ raises agent.evaluation.cases.InputError for missing or bad input files (cli.mai
 from __future__ import annotations
 
 import html
-import json
 import statistics
 import time
 from collections import defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from agent.evaluation.cases import InputError, json_lines
-from grounding.store import CORPORA_DIR
+import numpy as np
+
+from agent.dialogue.manager import Learned
+from agent.dialogue.session_log import list_sessions
+from agent.evaluation import requests as evaluate
+from agent.evaluation import simulated_user as simulate
+from agent.evaluation.cases import InputError, eval_cases, json_lines
+from agent.evaluation.simulated_user import run_episode
+from grounding.catalog import load_catalog
+from grounding.store import CORPORA_DIR, write_atomic
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
 TYPES = ("clear", "vague", "feeling", "unseen")
@@ -37,8 +44,6 @@ OURS, BASE, PAPER = "#c0392b", "#7f8c8d", "#2c3e50"
 
 def read_episodes(path: Path) -> tuple[list, list[dict]]:
     """Episodes to simulate, or (if the file is `handover simulate --out` output) its records."""
-    from agent.evaluation import simulated_user as simulate
-
     records = json_lines(path)
     if not all("success" in r and "opening" not in r for _, r in records):
         return simulate.read_episodes(path), []
@@ -56,13 +61,11 @@ def _turn_count(value) -> int:
     return len(value) if isinstance(value, list) else int(value)
 
 
-def _simulate_all(episodes: list, progress) -> list[dict]:
-    from agent.evaluation.simulated_user import run_episode
-
+def _simulate_all(episodes: list, learned: Learned, progress) -> list[dict]:
     task = progress.add_task("simulating episodes", total=len(episodes)) if progress else None
     out = []
     for episode in episodes:
-        record = run_episode(episode).record()
+        record = run_episode(episode, learned).record()
         out.append({**record, "turns": _turn_count(record["turns"])})
         if progress:
             progress.advance(task)
@@ -151,7 +154,6 @@ def _save(fig, out: Path, name: str) -> str:
 
 def plot_rr_distributions(by_type: dict[str, list], out: Path) -> str:
     plt = _plt()
-    import numpy as np
     types = [t for t in TYPES if t in by_type] + [t for t in by_type if t not in TYPES]
     labels = ["1", "1/2", "1/3", "1/4", "≤1/5", "0"]
     fig, axes = plt.subplots(1, len(types), figsize=(3.4 * len(types), 3.2), squeeze=False,
@@ -176,7 +178,6 @@ def plot_rr_distributions(by_type: dict[str, list], out: Path) -> str:
 
 def scenario_mrr(results: list) -> dict[tuple[str, ...], tuple[float, float, int]]:
     """MRR per scenario (the set of categories in the scene), ours and baseline."""
-    from grounding.catalog import load_catalog
     catalog = load_catalog()
     category = {item.name: item.category for item in catalog.items}
     groups: dict[tuple[str, ...], list] = defaultdict(list)
@@ -189,7 +190,6 @@ def scenario_mrr(results: list) -> dict[tuple[str, ...], tuple[float, float, int
 
 def plot_scenarios(per_scenario: dict, out: Path) -> str:
     plt = _plt()
-    from grounding.catalog import load_catalog
     categories = load_catalog().categories
     fig, ax = plt.subplots(figsize=(9, 3.8))
     ours = [[v[0] for k, v in per_scenario.items() if c in k] for c in categories]
@@ -215,7 +215,6 @@ def plot_scenarios(per_scenario: dict, out: Path) -> str:
 
 def plot_slots(rows: list, out: Path) -> str:
     plt = _plt()
-    import numpy as np
     fig, ax = plt.subplots(figsize=(7, 3.4))
     x = np.arange(len(rows))
     for i, (attr, name, colour) in enumerate((("item_accuracy", "item slot", "#e67e22"),
@@ -235,7 +234,6 @@ def plot_slots(rows: list, out: Path) -> str:
 
 def plot_ranker_vs_baseline(rows: list, out: Path) -> str:
     plt = _plt()
-    import numpy as np
     fig, ax = plt.subplots(figsize=(7, 3.4))
     x = np.arange(len(rows))
     ax.bar(x - 0.27, [r.mrr for r in rows], 0.27, color=OURS, label="ranker (ours)")
@@ -278,7 +276,6 @@ def plot_trade_off(table: list, chosen: float, out: Path) -> str:
 
 def plot_sessions(rrs: list[float], out: Path) -> str:
     plt = _plt()
-    import numpy as np
     fig, ax = plt.subplots(figsize=(5.5, 3.2))
     labels = ["1", "1/2", "1/3", "1/4", "≤1/5", "0"]
     counts = np.bincount([_rr_bucket(r) for r in rrs], minlength=len(labels))
@@ -290,21 +287,22 @@ def plot_sessions(rrs: list[float], out: Path) -> str:
 
 
 def _session_rrs(directory: Path) -> tuple[list[float], int]:
-    from agent.dialogue.session_log import list_sessions, read_records
     if not directory.is_dir():
         raise InputError(f"{directory}: no such directory")
     sessions = list_sessions(directory)
-    rrs = [float(r["rr"]) for s in sessions for r in read_records(s.path)
-           if r.get("event") == "turn" and isinstance(r.get("rr"), (int, float))]
-    return rrs, len(sessions)
+    return [rr for s in sessions for rr in s.rrs], len(sessions)
 
 
-def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
+@dataclass(frozen=True)
+class Learning:
+    """What the report says of the learned parameters (agent/learning builds them)."""
+    learned: Learned
+    cv_mrr: dict[str, float]          # the ranker's cross-validated MRR per type
+    trade_off: tuple                  # the choice-gap calibration curve (fitting.DialogueTradeOff)
+
+
+def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: Path | None = None,
                  sessions: Path | None = None, progress=None) -> Report:
-    from agent.evaluation import requests as evaluate
-    from agent.evaluation.cases import eval_cases
-    from agent.learning.artefacts import dialogue_calibration, dialogue_policy, ranker
-
     started = time.perf_counter()
     for path in corpora:
         if not Path(path).is_file():
@@ -317,19 +315,20 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
     except OSError as error:
         raise InputError(f"{out}: cannot create the output directory ({error.strerror})") from None
 
-    model = ranker()
+    learned = learning.learned
+    policy = learned.policy
     analyses, results = [], []
     for path, cases in loaded:
-        a = evaluate.analyse(cases, progress)
+        a = evaluate.analyse(cases, learned.grounding.words, progress)
         analyses += a
-        results += [evaluate.score(x, model.weights) for x in a]
+        results += [evaluate.score(x, learned.grounding) for x in a]
     rows = evaluate.summarise(results)
     by_type: dict[str, list] = defaultdict(list)
     for r in results:
         by_type[r.type].append(r)
 
     if episode_list:
-        episode_results = _simulate_all(episode_list, progress)
+        episode_results = _simulate_all(episode_list, learned, progress)
         source = "simulated with the real dialogue manager and `handover simulate`'s simulated user"
     elif episode_results:
         source = f"results read from {episodes}"
@@ -345,9 +344,9 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
     report.sections.append(Section(
         "Summary",
         f"Corpora: {names} ({len(results)} instructions). Ranker cross-validated MRR: "
-        + ", ".join(f"{t} {v:.3f}" for t, v in model.cv_mrr.items())
-        + f". Policy: choice gap {dialogue_policy().choice_gap:g}, nothing-fits floor "
-          f"{model.policy.nothing_fits_below:.3f}, at most {model.policy.max_offers} offers. "
+        + ", ".join(f"{t} {v:.3f}" for t, v in learning.cv_mrr.items())
+        + f". Policy: choice gap {policy.choice_gap:g}, nothing-fits floor "
+          f"{policy.nothing_fits_below:.3f}, at most {policy.max_offers} offers. "
           "Note: the MRR below is in-sample on dev (the weights were fitted on it); "
           "unseen is held out."))
 
@@ -382,7 +381,7 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
                                    image=plot_ranker_vs_baseline(rows, out)))
     tick()
 
-    policy, table = dialogue_calibration()
+    table = learning.trade_off
     report.sections.append(Section(
         "Clarification trade-off",
         "Choice questions vs proposals needed, over the simulated dev dialogues "
@@ -425,36 +424,7 @@ def build_report(corpora: list[Path], out: Path, episodes: Path | None = None,
 
 
 def write_report(report: Report, out: Path) -> tuple[Path, Path]:
-    from grounding.store import write_atomic
     md, page = out / "report.md", out / "index.html"
     write_atomic(md, report.markdown().encode())
     write_atomic(page, report.html().encode())
     return page, md
-
-
-def run(args) -> int:
-    from rich.progress import Progress
-    corpora = [Path(p) for p in (args.corpus or DEFAULT_CORPORA)]
-    out = Path(args.out)
-    with Progress(transient=True, disable=getattr(args, "quiet", False)) as progress:
-        report = build_report(corpora, out, Path(args.episodes) if args.episodes else None,
-                              Path(args.sessions) if args.sessions else None, progress)
-    page, md = write_report(report, out)
-    print(f"wrote {page} and {md}")
-    return 0
-
-
-def register(subparsers) -> None:
-    """Add `report` to an argparse subparsers (agent/cli.py calls args.handler(args))."""
-    p = subparsers.add_parser("report", help="HTML/Markdown report with the li2021 figures")
-    p.add_argument("--corpus", action="append", metavar="PATH",
-                   help="JSONL corpus (repeatable; default corpora/dev/dev.jsonl and "
-                        "corpora/dev/unseen.jsonl)")
-    p.add_argument("--episodes", metavar="PATH", default=str(CORPORA_DIR / "episodes" / "dev.jsonl"),
-                   help="episodes JSONL to simulate, or `handover simulate --out` results "
-                        "(default corpora/episodes/dev.jsonl)")
-    p.add_argument("--sessions", metavar="DIR", help="chat session logs to include")
-    p.add_argument("--out", required=True, metavar="DIR", help="where index.html, report.md go")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(handler=run)
-

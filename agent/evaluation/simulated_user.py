@@ -23,8 +23,22 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from agent.evaluation.cases import InputError, _strings, check_people, check_scene, json_lines
+from rich.console import Console
+from rich.markup import escape
+from rich.progress import Progress
+from rich.table import Table
+
 from agent.dialogue.decision import Action, Decision
+from agent.dialogue.manager import Learned
+from agent.evaluation.cases import (
+    InputError,
+    _strings,
+    check_people,
+    check_scene,
+    json_lines,
+)
+from grounding.catalog import load_catalog
+from grounding.store import write_atomic
 
 MAX_PROPOSALS = 6
 MAX_TURNS = 20          # a safety net: an episode that neither succeeds nor fails stops here
@@ -64,8 +78,6 @@ class EpisodeResult:
 
 # -- reading --------------------------------------------------------------------------------
 def read_episodes(path: Path) -> list[Episode]:
-    from grounding.catalog import load_catalog
-
     catalog = load_catalog()
     episodes, seen = [], {}
     for number, record in json_lines(path):
@@ -113,12 +125,9 @@ def _for(target: str, speaker: str) -> str:
     return "me" if target == speaker else target
 
 
-def run_episode(episode: Episode, model=None, choice_gap: float | None = None) -> EpisodeResult:
-    """One simulated dialogue (model and choice_gap: a RankerModel and gap other than the trained ones,
-    for calibration)."""
-    from agent.dialogue.manager import new_manager
-
-    manager = new_manager(episode.scene, episode.users, episode.speaker, choice_gap=choice_gap, model=model)
+def run_episode(episode: Episode, learned: Learned) -> EpisodeResult:
+    """One simulated dialogue with a manager given these parameters."""
+    manager = learned.manager(episode.scene, episode.users, episode.speaker)
     result = EpisodeResult(episode.id, success=False)
     hints = list(episode.hints)
     text = episode.opening
@@ -192,25 +201,18 @@ def summarise(results: list[EpisodeResult]) -> Summary:
 
 
 def write_results(results: list[EpisodeResult], path: Path) -> None:
-    from grounding.store import write_atomic
-
     lines = "".join(json.dumps(r.record(), ensure_ascii=False) + "\n" for r in results)
     write_atomic(path, lines.encode("utf-8"))
 
 
-def run_episodes(path: Path, out: Path | None = None, quiet: bool = False) -> int:
-    from rich.console import Console
-    from rich.markup import escape
-    from rich.progress import Progress
-    from rich.table import Table
-
+def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: bool = False) -> int:
     episodes = read_episodes(Path(path))  # InputError -> exit 2 in cli
     console = Console(highlight=False)
     results = []
     with Progress(console=console, transient=True, disable=quiet) as progress:
         task = progress.add_task("simulating", total=len(episodes))
         for episode in episodes:
-            results.append(run_episode(episode))
+            results.append(run_episode(episode, learned))
             progress.advance(task)
     if out is not None:
         write_results(results, Path(out))

@@ -30,17 +30,28 @@ the text-only robot: one simulator per set of users, restarted on each dialogue'
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 import re
 import zlib
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 import yaml
+from rich.console import Console
+from rich.markup import escape
 
-from agent.evaluation.cases import InputError, check_people, check_scene, gesture_spec, read_text
 from agent.dialogue.decision import Action, Turn
-from agent.dialogue.world_view import GestureSpec
+from agent.dialogue.manager import Learned
+from agent.evaluation.cases import (
+    InputError,
+    check_people,
+    check_scene,
+    gesture_spec,
+    read_text,
+)
+from agent.robots.simulated import SimRobot, SimUnavailable
+from grounding.catalog import load_catalog
+from grounding.view import GestureSpec
 
 DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap", "sim"}
 GESTURE_KEYS = {"point_at", "point_to", "noise_deg"}
@@ -188,8 +199,6 @@ def _expect(raw, where: str, scene: tuple[str, ...], users: tuple[str, ...]) -> 
 
 
 def _dialogue(raw, path: Path, index: int, seen: set[str]) -> Dialogue:
-    from grounding.catalog import load_catalog
-
     where = f"{path}: dialogue {index}"
     if not isinstance(raw, dict):
         raise InputError(f"{where}: each dialogue must be a mapping with name, scene and turns")
@@ -323,8 +332,6 @@ def mismatch(expect: Expect, turn: Turn, held: str | None = None) -> str | None:
 def sim_robot(dialogue: Dialogue, robots: dict):
     """The simulated robot for a `sim: true` dialogue: one per set of users (a build compiles
     the renderer's shaders, seconds), restarted on this dialogue's scene."""
-    from agent.robots.simulated import SimRobot
-
     robot = robots.get(dialogue.users)
     if robot is None:
         robot = robots[dialogue.users] = SimRobot(dialogue.scene, dialogue.users)
@@ -333,17 +340,16 @@ def sim_robot(dialogue: Dialogue, robots: dict):
     return robot
 
 
-def run_dialogue(dialogue: Dialogue, on_turn=None, robots: dict | None = None) -> Result:
+def run_dialogue(dialogue: Dialogue, learned: Learned, on_turn=None, robots: dict | None = None) -> Result:
     """Run one dialogue; a `sim: true` one on a simulator from `robots` (users -> SimRobot),
     or on one of its own."""
-    from agent.dialogue.manager import new_manager
-    from agent.robots.simulated import SimUnavailable
-
     own = {} if robots is None else None
     try:
         robot = sim_robot(dialogue, robots if own is None else own) if dialogue.sim else None
-        return _run(dialogue, new_manager(dialogue.scene, dialogue.users, dialogue.speaker,
-                                          robot=robot, choice_gap=dialogue.choice_gap), on_turn)
+        if dialogue.choice_gap is not None:
+            learned = learned.with_choice_gap(dialogue.choice_gap)
+        return _run(dialogue, learned.manager(dialogue.scene, dialogue.users, dialogue.speaker, robot=robot),
+                    on_turn)
     except SimUnavailable as exc:
         return Result(dialogue, passed=False, failed_turn=1, mismatch=str(exc))
     finally:
@@ -357,7 +363,12 @@ def _run(dialogue: Dialogue, manager, on_turn) -> Result:
         gesture = None
         if scripted.gesture is not None:
             rng = np.random.default_rng([zlib.crc32(dialogue.id.encode()), number])
-            gesture = manager.look().point(dialogue.speaker, scripted.gesture, rng)
+            view = manager.look()
+            if view is None:
+                result.passed, result.failed_turn = False, number
+                result.mismatch = "the objects could not be laid out to point at"
+                break
+            gesture = view.point(dialogue.speaker, scripted.gesture, rng)
         turn = manager.turn(scripted.user, gesture)
         result.transcript.append(turn)
         if on_turn is not None:
@@ -369,10 +380,7 @@ def _run(dialogue: Dialogue, manager, on_turn) -> Result:
     return result
 
 
-def run_suites(paths: list[Path], verbose: bool = False) -> int:
-    from rich.console import Console
-    from rich.markup import escape
-
+def run_suites(paths: list[Path], learned: Learned, verbose: bool = False) -> int:
     console = Console(highlight=False, soft_wrap=True)
     dialogues = load_suites(paths or [Path("corpora/dialogues")])  # InputError -> exit 2 in cli
 
@@ -386,7 +394,7 @@ def run_suites(paths: list[Path], verbose: bool = False) -> int:
     for dialogue in dialogues:
         if verbose:
             console.print(f"[bold]{escape(dialogue.id)}[/]  scene: {escape(', '.join(dialogue.scene))}")
-        result = run_dialogue(dialogue, show if verbose else None, robots)
+        result = run_dialogue(dialogue, learned, show if verbose else None, robots)
         if dialogue.known_failure and not result.passed:
             known += 1
             console.print(f"[yellow]XFAIL[/] {escape(dialogue.id)}: {escape(dialogue.known_failure)}")

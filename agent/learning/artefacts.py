@@ -10,21 +10,31 @@ import json
 import sys
 from dataclasses import dataclass, replace
 from functools import lru_cache
-from importlib import import_module
 from pathlib import Path
 
 import numpy as np
 from rich.progress import Progress
 
-from agent.evaluation import requests as evaluate
-from agent.learning import fitting
-from agent.evaluation.cases import eval_cases
+from agent.dialogue import manager, world_view
+from agent.dialogue.manager import Learned
 from agent.dialogue.policy import Policy
-from grounding import attributes, object_index as object_index_module, ranking
+from agent.dialogue.world_view import layout_view
+from agent.evaluation import requests as evaluate
+from agent.evaluation import simulated_user
+from agent.evaluation.cases import eval_cases
+from agent.evaluation.simulated_user import read_episodes
+from agent.learning import fitting
+from grounding import attributes, ground, ranking
+from grounding import object_index as object_index_module
 from grounding.catalog import CATALOG_PATH
+from grounding.ground import GroundingModel
 from grounding.ranking import FEATURES
-from grounding.store import CORPORA_DIR, cache_dir, write_atomic
+from grounding.store import CORPORA_DIR, cache_dir, code_digest, write_atomic
 from nlu import model as nlu_model
+from nlu import references, understand
+from nlu.corpus import load_training
+from nlu.parse import parse_many
+from nlu.references import references as references_of
 
 FIT_CORPUS = CORPORA_DIR / "dev" / "dev.jsonl"  # unseen.jsonl stays out: it is held out
 FIT_EPISODES = CORPORA_DIR / "episodes" / "dev.jsonl"  # calibrates the choice-question gap
@@ -39,12 +49,19 @@ class RankerModel:
     nothing_fits_caught: float  # share of dev requests, all acceptable objects removed, caught
 
 
-def _fingerprint() -> str:
-    digest = hashlib.sha256(nlu_model.fingerprint().encode())
-    for path in (FIT_CORPUS, CATALOG_PATH, Path(ranking.__file__), Path(fitting.__file__),
-                 Path(evaluate.__file__), Path(object_index_module.__file__), Path(import_module("nlu.understand").__file__)):
+def _digest(parent: str, data: tuple[Path, ...], code: tuple) -> str:
+    """A hash of what a model is built from: the data files and the code that computes it (its
+    syntax tree, so comments and docstrings do not count)."""
+    digest = hashlib.sha256(parent.encode())
+    for path in data:
         digest.update(path.read_bytes())
+    digest.update(code_digest(code).encode())
     return digest.hexdigest()[:16]
+
+
+def _fingerprint() -> str:
+    return _digest(nlu_model.fingerprint(), (FIT_CORPUS, CATALOG_PATH),
+                   (ranking, fitting, evaluate, object_index_module, understand, references))
 
 
 def ranker_path() -> Path:
@@ -52,7 +69,7 @@ def ranker_path() -> Path:
 
 
 def build_ranker(progress: Progress | None = None) -> RankerModel:
-    analyses = evaluate.analyse(eval_cases(FIT_CORPUS), progress)
+    analyses = evaluate.analyse(eval_cases(FIT_CORPUS), progress=progress)
     weights = fitting.fit_weights(analyses)
     policy = Policy(nothing_fits_below=fitting.nothing_fits_floor(analyses, weights))
     rrs = fitting.cross_validated_rr(analyses)
@@ -98,31 +115,20 @@ def ranker() -> RankerModel:
 
 
 def _attribute_fingerprint() -> str:
-    from agent.dialogue import world_view as scene_view
-    from nlu import references
-
-    digest = hashlib.sha256(_fingerprint().encode())
-    for path in (ATTRIBUTE_CORPUS, Path(attributes.__file__), Path(references.__file__), Path(scene_view.__file__)):
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
+    return _digest(_fingerprint(), (ATTRIBUTE_CORPUS,), (attributes, references, world_view))
 
 
 def build_attributes(weights: np.ndarray, progress: Progress) -> attributes.WordModel:
     """The word x attribute model from corpora/attributes/train.jsonl, over the layouts the
     simulator's sampler gives each case's scene and seed."""
-    from agent.dialogue.world_view import layout_view
-    from nlu.corpus import load_training
-    from nlu.parse import parse_many
-    from nlu.references import references
-
     cases = eval_cases(ATTRIBUTE_CORPUS)
     task = progress.add_task("learning attribute words", total=len(cases))
     docs = parse_many([case.text for case in cases])
     views = [layout_view(case.scene, case.users, case.seed) for case in cases]
     requests = [s for s in load_training() if s.intent == "request" or s.intent.startswith("command")]
-    plain = [references(doc, s.users) for s, doc in zip(requests, parse_many([s.text for s in requests]))]
+    plain = [references_of(doc, s.users) for s, doc in zip(requests, parse_many([s.text for s in requests]))]
     return attributes.fit(
-        ((references(doc, case.users), view.objects, {n: s[:2] for n, s in view.shoulders}, case.speaker,
+        ((references_of(doc, case.users), view.objects, {n: s[:2] for n, s in view.shoulders}, case.speaker,
           case.expected[0]) for case, doc, view in zip(cases, docs, views)),
         plain, weights, _attribute_fingerprint(), lambda: progress.advance(task))
 
@@ -152,16 +158,14 @@ def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
         ranker.cache_clear()
         write_atomic(cache_dir() / "attributes.pkl", attributes.dumps(build_attributes(model.weights, progress)))
         attribute_model.cache_clear()
+        trained.cache_clear()
     return nlu, model
 
 
 def _policy_fingerprint() -> str:
-    digest = hashlib.sha256(_attribute_fingerprint().encode())
-    # the simulated dialogues' outcomes also hang on how the manager decides and what it understands
-    modules = ("agent.learning.fitting", "agent.evaluation.simulated_user", "agent.dialogue.manager", "nlu.understand")
-    for path in (FIT_EPISODES, *(Path(import_module(name).__file__) for name in modules)):
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
+    # the simulated dialogues' outcomes also hang on how the manager decides and grounds
+    return _digest(_attribute_fingerprint(), (FIT_EPISODES,),
+                   (fitting, simulated_user, manager, understand, ground))
 
 
 @lru_cache(maxsize=1)
@@ -179,12 +183,11 @@ def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]
     state = "missing" if not path.exists() else "out of date or unreadable"
     print(f"notice: the choice-question gap is {state}; calibrating it on simulated dialogues",
           file=sys.stderr)
-    from agent.evaluation.simulated_user import read_episodes
-
     model = ranker()
+    learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy)
     with Progress(transient=True) as progress:
         task = progress.add_task("calibrating the choice gap", total=len(fitting.EPISODE_GAPS))
-        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), model,
+        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), learned,
                                                   lambda: progress.advance(task))
     policy = replace(model.policy, choice_gap=gap)
     record = {"fingerprint": fingerprint, "policy": policy.__dict__,
@@ -195,3 +198,10 @@ def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]
 
 def dialogue_policy() -> Policy:
     return dialogue_calibration()[0]
+
+
+@lru_cache(maxsize=1)
+def trained() -> Learned:
+    """Everything the dialogue manager is given, built or loaded from the cache."""
+    model = ranker()
+    return Learned(GroundingModel(model.weights, attribute_model()), dialogue_policy())

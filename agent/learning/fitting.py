@@ -13,7 +13,10 @@ import numpy as np
 from sklearn.linear_model import LogisticRegression
 from sklearn.model_selection import GroupKFold
 
+from agent.dialogue.manager import Learned
 from agent.evaluation.requests import Analysis, score
+from agent.evaluation.simulated_user import run_episode, summarise
+from grounding.ground import GroundingModel
 from grounding.ranking import standardise
 
 MAX_PAIRS_PER_CASE = 40
@@ -52,7 +55,7 @@ def cross_validated_rr(analyses: list[Analysis], folds: int = 5) -> list[float]:
     for train, test in GroupKFold(n_splits=folds).split(analyses, groups=groups):
         weights = fit_weights([analyses[i] for i in train])
         for i in test:
-            rrs[i] = score(analyses[i], weights).rr
+            rrs[i] = score(analyses[i], GroundingModel(weights)).rr
     return rrs
 
 
@@ -71,15 +74,13 @@ class DialogueTradeOff:
 EPISODE_GAPS = tuple(round(g, 2) for g in np.linspace(0.0, 1.0, 11))
 
 
-def calibrate_choice_gap(episodes, model, advance=lambda: None) -> tuple[float, list[DialogueTradeOff]]:
+def calibrate_choice_gap(episodes, learned: Learned, advance=lambda: None) -> tuple[float, list[DialogueTradeOff]]:
     """The gap from simulated dialogues, where each person wants one particular object (the
     labelled requests accept any suitable one, so there a question rarely pays), each question
     costing QUESTION_COST proposals."""
-    from agent.evaluation.simulated_user import run_episode, summarise
-
     table = []
     for gap in EPISODE_GAPS:
-        summary = summarise([run_episode(e, model=model, choice_gap=gap) for e in episodes])
+        summary = summarise([run_episode(e, learned.with_choice_gap(gap)) for e in episodes])
         advance()
         table.append(DialogueTradeOff(gap, summary.mean_proposals, summary.mean_questions))
     # widen the gap while each step's extra questions pay for themselves in proposals saved:

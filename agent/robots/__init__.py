@@ -1,1 +1,1 @@
-"""Who carries a decision out: the robot protocol, text only, and the SAPIEN simulation."""
+"""Who carries a decision out besides text only: the SAPIEN simulation as a robot."""

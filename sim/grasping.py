@@ -1,0 +1,176 @@
+"""Where the hand goes: grasp poses for a perceived box, and the poses that set a held object
+down on a palm or on the table. Pose geometry only; sim/skills.py plans and moves to them.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import sapien
+
+from grounding.perception import DetectedObject
+from sim.layout import User
+from sim.scene import PALM_RIM, PALM_RIM_T, PALM_SIZE
+
+PUT_DOWN_GAP = 0.006             # a put-down object is released this far above the table
+
+
+@dataclass(frozen=True)
+class Grasp:
+    kind: str                  # "top" | "side"
+    pose: sapien.Pose          # TCP pose at the grasp
+    approach: np.ndarray       # unit vector, direction the TCP moves into the grasp
+    width: float               # object width across the fingers
+    tcp_height: float          # TCP height above the object's bottom
+
+
+def _rot_to_quat(m: np.ndarray) -> np.ndarray:
+    return sapien.Pose(np.vstack([np.hstack([m, np.zeros((3, 1))]), [0, 0, 0, 1]])).q
+
+
+def _tcp_rotation(kind: str, direction: float, roll: int = 1) -> np.ndarray:
+    """TCP frame: z = approach, y = finger closing axis. direction = yaw of y (top) or of z (side)."""
+    if kind == "top":
+        y = np.array([math.cos(direction), math.sin(direction), 0.0])
+        z = np.array([0.0, 0.0, -1.0])
+    else:
+        z = np.array([math.cos(direction), math.sin(direction), 0.0])
+        y = roll * np.array([-z[1], z[0], 0.0])
+    x = np.cross(y, z)
+    return np.stack([x, y, z], axis=1)
+
+
+def choose_grasp_kind(extents: tuple[float, float, float]) -> str:
+    """Kulecki 3.7: top grasp unless the box's height is clearly its largest dimension."""
+    l, w, h = extents
+    return "side" if (h > 1.15 * max(l, w) and h > 0.07) else "top"
+
+
+def grasp_candidates(det: DetectedObject, table_z: float = 0.0) -> list[Grasp]:
+    """Grasps for a perceived box, best first (rule choice first, the other kind after)."""
+    l, w, h = det.extents
+    cx, cy, cz = det.centroid
+    bottom = cz - h / 2
+    kinds = [choose_grasp_kind(det.extents)]
+    kinds.append("top" if kinds[0] == "side" else "side")
+    out = []
+    for kind in kinds:
+        if kind == "top":
+            if w > 0.075:
+                continue
+            # the hand's palm sits ~4.5 cm above the TCP: do not go deeper than that
+            z = max(min(h / 2, h - 0.012), h - 0.035, 0.010)
+            across = det.yaw + math.pi / 2
+            dirs = [across, across + math.pi]
+            if abs(l - w) < 0.01:   # round: several equivalent closing directions
+                radial = math.atan2(cy, cx)
+                dirs = [radial + math.pi / 2, radial - math.pi / 2, radial, radial + math.pi]
+            # off-centre grasps along the length when a neighbour blocks the hand (the
+            # pads stay >= 2 cm inside the ends), then a shallower grasp (hand higher up)
+            if l > 0.11:
+                shifts = [0.0, 0.035, -0.035, 0.06, -0.06]
+            elif l > 0.075:
+                s_max = l / 2 - 0.02
+                shifts = [0.0, 0.5 * s_max, -0.5 * s_max, s_max, -s_max]
+            else:
+                shifts = [0.0]
+            depths = [z] + ([h - 0.012] if h - 0.012 > z + 0.008 else [])
+            axis = np.array([math.cos(det.yaw), math.sin(det.yaw), 0.0])
+            for depth in depths:
+                for shift in shifts:
+                    for d in dirs:
+                        rot = _tcp_rotation("top", d)
+                        p = np.array([cx, cy, bottom + depth]) + axis * shift
+                        out.append(Grasp("top", sapien.Pose(p, _rot_to_quat(rot)),
+                                         np.array([0.0, 0.0, -1.0]), w, depth))
+        else:
+            if h < 0.05 or max(l, w) > 0.075:
+                continue
+            z = min(max(0.55 * h, 0.05), h - 0.02)
+            radial = math.atan2(cy, cx)
+            for off in (0.0, -0.5, 0.5, -1.0, 1.0):
+                for roll in (1, -1):
+                    d = radial + off
+                    rot = _tcp_rotation("side", d, roll)
+                    a = np.array([math.cos(d), math.sin(d), 0.0])
+                    out.append(Grasp("side", sapien.Pose([cx, cy, bottom + z], _rot_to_quat(rot)),
+                                     a, max(l, w), z))
+    return out
+
+
+def palm_placements(grasp: Grasp, user: User, extents, tcp: sapien.Pose,
+                    rel: sapien.Pose | None = None) -> list[tuple[sapien.Pose, np.ndarray]]:
+    """(TCP pose, approach direction) that set the held object down on the palm, best first;
+    `tcp` is where the hand is now (its wrist roll is kept).
+
+    Objects are put down as they were picked up, except tall thin ones from a side
+    grasp (width/height < 0.3: they would topple): those are laid down across the
+    palm, the hand pointing down.
+    """
+    px, py, pz = user.palm
+    inner = PALM_SIZE[0] - 2 * PALM_RIM_T - 0.012
+    l, w, h = extents
+    down = np.array([0.0, 0.0, -1.0])
+    cur = tcp.to_transformation_matrix()[:3, 1]
+    cur_yaw = math.atan2(cur[1], cur[0])
+    out = []
+    if grasp.kind == "side" and max(l, w) / h < 0.3:
+        r = max(l, w) / 2
+        bottom = pz + (0.003 if h < inner else PALM_RIM + 0.004)
+        for lift in (0.0, 0.012):
+            for k in range(4):
+                d = user.angle + k * math.pi / 2
+                u = np.array([math.cos(d), math.sin(d), 0.0])     # object axis (TCP x)
+                y = np.cross(down, u)
+                rot = np.stack([u, y, down], axis=1)
+                if rel is not None:     # object centre = TCP + rot @ rel.p (either wrist roll)
+                    shift = rot @ np.array(rel.p, dtype=float)
+                else:
+                    shift = u * (grasp.tcp_height - h / 2)
+                p = np.array([px, py, bottom + r + lift]) - shift
+                p[2] = bottom + r + lift - shift[2]
+                out.append((sapien.Pose(p, _rot_to_quat(rot)), down))
+        return out
+    fits = max(l, w) < inner
+    bottom = pz + (0.003 if fits else PALM_RIM + 0.006)
+    z = max(bottom + grasp.tcp_height, pz + 0.022)   # fingertips stay off the plate
+    if grasp.kind == "top":
+        dirs = [user.angle + k * math.pi / 2 for k in range(4)]
+        dirs.sort(key=lambda d: abs(math.remainder(d - cur_yaw, 2 * math.pi)))
+        off = np.zeros(3) if rel is None else np.array(rel.p, dtype=float)
+        for d in dirs:
+            rot = _tcp_rotation("top", d)
+            shift = rot @ off          # object centre relative to the TCP, in the world
+            out.append((sapien.Pose([px - shift[0], py - shift[1], z], _rot_to_quat(rot)), down))
+    else:
+        radial = math.atan2(py, px)
+        for off in (0.0, -0.4, 0.4, -0.8, 0.8):
+            d = radial + off
+            z_axis = np.array([math.cos(d), math.sin(d), 0.0])
+            for roll in (1, -1):
+                rot = _tcp_rotation("side", d, roll)
+                if rot[:, 1] @ cur < -0.5:   # keep the wrist roll it already has
+                    continue
+                out.append((sapien.Pose([px, py, z], _rot_to_quat(rot)), z_axis))
+    return out
+
+
+def table_placements(height: float, xy: tuple[float, float], in_hand: sapien.Pose,
+                     pose: sapien.Pose) -> list[tuple[sapien.Pose, np.ndarray]]:
+    """(TCP pose, approach) that stand a held object of this height upright on the table at xy,
+    its yaw as now (`pose`) first, then turned about the vertical. The hand turns to undo the
+    few degrees the object has pivoted between the fingers (`in_hand`: its pose relative to the
+    TCP, as the fingers feel it): a tall cylinder set down 2 degrees off vertical topples."""
+    centre = np.array([xy[0], xy[1], height / 2 + PUT_DOWN_GAP])
+    in_rot = in_hand.to_transformation_matrix()[:3, :3]
+    now = pose.to_transformation_matrix()[:3, :3]
+    yaw = math.atan2(now[1, 0], now[0, 0])
+    out = []
+    for turn in (0.0, math.pi, math.pi / 2, -math.pi / 2):
+        c, s = math.cos(yaw + turn), math.sin(yaw + turn)
+        upright = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        rot = upright @ in_rot.T
+        tcp = centre - rot @ np.array(in_hand.p, dtype=float)
+        out.append((sapien.Pose(tcp, _rot_to_quat(rot)), rot[:, 2]))
+    return out

@@ -1,0 +1,400 @@
+"""The Panda's skills on one TableScene: perceive, plan (mplib 0.2.1), move, grip, pick up, place.
+
+Primitive skills (move_to_pose, move_to_qpos, open/close gripper, go_home) and two halves of a
+handover, pick_up (-> Held) and place (onto a palm or the table); sim/handover.py composes them
+into the handover task and sim/arm.py runs the direct commands on them.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mplib
+import numpy as np
+import sapien
+
+from grounding.perception import DetectedObject
+from sim.grasping import Grasp, grasp_candidates, palm_placements, table_placements
+from sim.perceive import perceive
+from sim.scene import HOME_QPOS, TIMESTEP, TableScene
+
+FINGER_OPEN = 0.04
+STEP_BUDGET = 9000               # per handover (36 s of simulated time)
+PRE_GRASP = 0.10                 # approach distance
+LIFT = 0.10
+VEL_LIMIT, ACC_LIMIT = 1.6, 2.5  # rad/s, rad/s^2 for time parameterisation
+HELD_PAD = 0.008                 # planner padding around a carried object
+HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")
+
+
+class HandoverFailed(Exception):
+    pass
+
+
+@dataclass(frozen=True)
+class Held:
+    """An object in the hand, as pick_up left it."""
+    item: str
+    grasp: "Grasp"
+    grip_rel: sapien.Pose      # the object's true pose relative to the TCP on closing (slip check)
+    rel: sapien.Pose           # the perceived box relative to the TCP (planning, placing)
+    extents: tuple[float, float, float]
+    origin: sapien.Pose        # where it was picked up (perceived centre and yaw)
+
+
+def _mp(pose: sapien.Pose) -> mplib.Pose:
+    return mplib.Pose(p=np.asarray(pose.p, dtype=float), q=np.asarray(pose.q, dtype=float))
+
+
+def _box_object(name: str, half: np.ndarray, pose: sapien.Pose):
+    from mplib.collision_detection import fcl
+    geom = fcl.Box(*(2.0 * np.asarray(half, dtype=float)))
+    return fcl.FCLObject(name, _mp(pose), [fcl.CollisionObject(geom)], [mplib.Pose()])
+
+
+class PandaSkills:
+    """The arm, its gripper and its planner's world (static scene + perceived objects)."""
+
+    def __init__(self, table: TableScene):
+        self.table = table
+        self.planner = mplib.Planner(
+            urdf=str(self.table.urdf), srdf=str(self.table.srdf), move_group="panda_hand_tcp",
+            joint_vel_limits=np.full(7, VEL_LIMIT), joint_acc_limits=np.full(7, ACC_LIMIT))
+        for name, half, pose in self.table.static_boxes:
+            pad = 0.0 if (name == "table" or "_palm" in name) else 0.01
+            self.planner.planning_world.add_object(_box_object(name, half + pad, pose))
+        self.planner.acm.set_entry("panda_link0", "table", True)
+        # fingertips work close to the table top; PhysX handles the real contact
+        for link in ("panda_leftfinger", "panda_rightfinger"):
+            self.planner.acm.set_entry(link, "table", True)
+        self._object_names: list[str] = []
+        self._budget_left = STEP_BUDGET
+
+    def perceive(self) -> list[DetectedObject]:
+        return perceive(self.table)
+
+    def _sync_planning_world(self, detections: list[DetectedObject], exclude: str = "") -> None:
+        world = self.planner.planning_world
+        for name in self._object_names:
+            world.remove_object(name)
+        self._object_names = []
+        self._target_obstacle(None)
+        for det in detections:
+            if det.name == exclude:
+                continue
+            name = f"obj:{det.name}"
+            world.add_object(self._det_box(name, det))
+            self.planner.acm.set_entry("table", name, True)
+            self._object_names.append(name)
+
+    @staticmethod
+    def _det_box(name: str, det: DetectedObject, pad: float = 0.006):
+        pose = sapien.Pose(det.centroid, [math.cos(det.yaw / 2), 0, 0, math.sin(det.yaw / 2)])
+        return _box_object(name, np.array(det.extents) / 2 + pad, pose)
+
+    def _target_obstacle(self, det: DetectedObject | None) -> None:
+        """Show the target to the planner (moving to the pre-grasp) or hide it (grasping)."""
+        world = self.planner.planning_world
+        if "target" in world.get_object_names():
+            world.remove_object("target")
+        if det is not None:
+            world.add_object(self._det_box("target", det, pad=0.01))
+            self.planner.acm.set_entry("table", "target", True)
+
+    # ---- primitive skills -----------------------------------------------------------
+    def _spend(self, n: int) -> None:
+        self._budget_left -= n
+        if self._budget_left < 0:
+            raise HandoverFailed("step budget exceeded")
+
+    def _follow(self, plan: dict) -> None:
+        pos, vel = plan["position"], plan["velocity"]
+        self._spend(len(pos))
+        arm = self.table.arm_joints
+        robot = self.table.robot
+        for i in range(len(pos)):
+            for j, joint in enumerate(arm):
+                joint.set_drive_target(float(pos[i][j]))
+                joint.set_drive_velocity_target(float(vel[i][j]))
+            self.table.scene.step()
+        self.table._steps += len(pos)
+        for j, joint in enumerate(arm):
+            joint.set_drive_velocity_target(0.0)
+        target = np.asarray(pos[-1])
+        for k in range(150):   # settle on the last waypoint (bounded)
+            self.table.scene.step()
+            self.table._steps += 1
+            if np.abs(robot.get_qpos()[:7] - target).max() < 2e-3:
+                break
+        self._spend(k + 1)
+
+    def move_to_pose(self, pose: sapien.Pose, screw: bool = False, planning_time: float = 1.0) -> None:
+        """Move the TCP to a world pose (straight screw motion or collision-free RRT)."""
+        qpos = self.table.qpos()
+        if screw:
+            plan = self.planner.plan_screw(_mp(pose), qpos, time_step=TIMESTEP)
+            if plan["status"] != "Success":   # fall back to a (short) collision-free RRT path
+                plan = self.planner.plan_pose(_mp(pose), qpos, time_step=TIMESTEP,
+                                              planning_time=planning_time)
+            if plan["status"] != "Success":
+                raise HandoverFailed(f"planning failed: straight motion ({plan['status']})")
+        else:
+            plan = self.planner.plan_pose(_mp(pose), qpos, time_step=TIMESTEP,
+                                          planning_time=planning_time)
+            if plan["status"] != "Success":
+                status = plan["status"]
+                kind = "unreachable" if status.startswith("IK") else "planning failed"
+                raise HandoverFailed(f"{kind}: {status}")
+        if len(plan["position"]):
+            self._follow(plan)
+
+    def move_to_qpos(self, qpos: np.ndarray, planning_time: float = 1.0) -> None:
+        plan = self.planner.plan_qpos([np.asarray(qpos, dtype=float)], self.table.qpos(),
+                                      time_step=TIMESTEP, planning_time=planning_time)
+        if plan["status"] != "Success":
+            raise HandoverFailed(f"planning failed: {plan['status']}")
+        if len(plan["position"]):
+            self._follow(plan)
+
+    def set_gripper(self, width_each: float, steps: int = 90) -> float:
+        """Drive both fingers to width_each (0..0.04 m); returns the final finger opening."""
+        start = float(np.asarray(self.table.finger_joints[0].drive_target).reshape(-1)[0])
+        ramp = max(steps // 2, 1)
+        self._spend(steps)
+        for k in range(steps):   # ramp the target: no slap when releasing
+            target = start + (float(width_each) - start) * min(1.0, (k + 1) / ramp)
+            for joint in self.table.finger_joints:
+                joint.set_drive_target(target)
+                joint.set_drive_velocity_target(0.0)
+            self.table.step(1)
+        return float(self.table.qpos()[7:9].sum())
+
+    def open_gripper(self) -> float:
+        return self.set_gripper(FINGER_OPEN, steps=60)
+
+    def close_gripper(self) -> float:
+        return self.set_gripper(0.0, steps=100)
+
+    def at(self, qpos: np.ndarray) -> bool:
+        return bool(np.abs(self.table.qpos()[:7] - np.asarray(qpos)[:7]).max() < 0.01)
+
+    def go_home(self) -> None:
+        if not self.at(HOME_QPOS):
+            self.move_to_qpos(HOME_QPOS)
+
+    def carry_to_qpos(self, qpos: np.ndarray, held: Held | None) -> None:
+        """Move the arm to qpos; with an object in the hand the planner keeps it clear too."""
+        if held is not None:
+            self._attach_held(np.array(held.extents) + 2 * HELD_PAD, held.rel)
+        try:
+            self.move_to_qpos(qpos)
+            if held is not None:
+                self._check_held(held.item, held.grip_rel, "the move")
+        finally:
+            self._detach_all()
+
+    def still_holds(self, held: Held) -> bool:
+        """The object is still between the fingers where it was gripped."""
+        try:
+            self._check_held(held.item, held.grip_rel, "")
+        except HandoverFailed:
+            return False
+        return True
+
+    # ---- pick up and place ----------------------------------------------------------
+    def _ik_ok(self, pose: sapien.Pose) -> bool:
+        status, _ = self.planner.IK(_mp(pose), self.table.qpos(), n_init_qpos=12)
+        return status == "Success"
+
+    def _relative(self, name: str) -> sapien.Pose:
+        return self.table.tcp_pose().inv() * self.table.object_pose(name)
+
+    def _check_held(self, name: str, grip_rel: sapien.Pose, stage: str) -> None:
+        pose = self.table.object_pose(name)
+        if pose.p[2] < -0.05:
+            raise HandoverFailed(f"object fell off the table during {stage}")
+        drift = np.linalg.norm((self._relative(name).p - grip_rel.p))
+        if drift > 0.03:
+            raise HandoverFailed(f"slip during {stage} ({drift * 100:.1f} cm)")
+
+    def _pick(self, det: DetectedObject, skip: int = 0) -> Grasp:
+        """Move the open hand into the first reachable grasp (after `skip` feasible ones)."""
+        tried = []
+        for grasp in grasp_candidates(det):
+            pre = sapien.Pose(grasp.pose.p - grasp.approach * PRE_GRASP
+                              + (0, 0, 0.03 if grasp.kind == "side" else 0.0), grasp.pose.q)
+            self._target_obstacle(None)
+            if not self._ik_ok(grasp.pose):
+                tried.append(f"{grasp.kind}: no IK")
+                continue
+            self._target_obstacle(det)     # the path to the pre-grasp must not sweep the target
+            if not self._ik_ok(pre):
+                tried.append(f"{grasp.kind}: no IK")
+                continue
+            if skip > 0:
+                skip -= 1
+                continue
+            try:
+                self.open_gripper()
+                self.move_to_pose(pre)
+                self._target_obstacle(None)
+                self.move_to_pose(grasp.pose, screw=True)
+                off = np.linalg.norm(self.table.tcp_pose().p - grasp.pose.p)
+                if off > 0.015:   # stopped on the object or a neighbour
+                    raise HandoverFailed(f"approach blocked ({off * 100:.1f} cm short)")
+            except HandoverFailed as exc:
+                tried.append(f"{grasp.kind}: {exc}")
+                self._target_obstacle(None)
+                self._back_off()
+                continue
+            self._target_obstacle(None)
+            return grasp
+        self._target_obstacle(None)
+        if tried and all("no IK" in t for t in tried):
+            raise HandoverFailed(f"unreachable: no grasp pose for {det.name} is reachable")
+        raise HandoverFailed("planning failed: " + "; ".join(tried[-2:]))
+
+    def _back_off(self) -> None:
+        """After a failed approach: rise a little and go home (best effort)."""
+        try:
+            up = self.table.tcp_pose()
+            self.move_to_pose(sapien.Pose(up.p + [0, 0, 0.08], up.q), screw=True)
+        except HandoverFailed:
+            pass
+        try:
+            self.go_home()
+        except HandoverFailed:
+            pass
+
+    def begin(self) -> None:
+        """Before each handover or direct command: a fresh step budget, a seeded planner."""
+        mplib.set_global_seed(int(self.table.seed) * 1009 + 17)
+        self._budget_left = STEP_BUDGET
+
+    def pick_up(self, item: str) -> Held:
+        """Perceive, grasp `item` (one retry with the next grasp) and lift it; raises HandoverFailed."""
+        if item not in self.table.item_names:
+            raise HandoverFailed(f"{item} is not on the table")
+        dets = self.perceive()
+        target = next((d for d in dets if d.name == item), None)
+        if target is None:
+            raise HandoverFailed(f"perception did not find the {item}")
+        for attempt in range(2):
+            self._sync_planning_world(dets, exclude=item)
+            grasp = self._pick(target, skip=attempt)
+            opening = self.close_gripper()
+            if opening >= 0.25 * grasp.width:
+                break
+            missed = f"grasp missed the {item} (fingers closed to {opening * 1000:.0f} mm)"
+            if attempt == 1:
+                raise HandoverFailed(missed)
+            # retry once: back off, look again (the object may have moved), next grasp
+            self.open_gripper()
+            self._back_off()
+            dets = self.perceive()
+            target = next((d for d in dets if d.name == item), None)
+            if target is None or target.centroid[2] < -0.05:
+                raise HandoverFailed(missed)
+        grip_rel = self._relative(item)
+        lift = self.table.tcp_pose()
+        self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
+        self._check_held(item, grip_rel, "lift")
+        obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
+        return Held(item, grasp, grip_rel, lift.inv() * obj_pose, target.extents, obj_pose)
+
+    def place(self, held: Held, candidates: list[tuple[sapien.Pose, np.ndarray]], where: str) -> None:
+        """Carry the held object to the first reachable (TCP pose, approach) candidate, release it,
+        retreat and go home; raises HandoverFailed (the object still in the hand unless it slipped)."""
+        item, rel = held.item, held.rel
+        l, w, h = held.extents
+        # the carry plans around a padded box; the final descent onto the palm uses a
+        # slightly smaller one (it has to come within millimetres of the plate and rims)
+        small = [max(l - 0.01, 0.01), max(w - 0.01, 0.01), max(h - 0.01, 0.01)]
+        big = [l + 2 * HELD_PAD, w + 2 * HELD_PAD, h + 2 * HELD_PAD]
+        self._attach_held(big, rel)
+        placed = False
+        errors = []
+        for place, approach in candidates:
+            pre = sapien.Pose(place.p + [0, 0, 0.08], place.q)
+            self._attach_held(small, rel)
+            ok = self._ik_ok(place)
+            self._attach_held(big, rel)
+            if not (ok and self._ik_ok(pre)):
+                errors.append("no IK")
+                continue
+            try:
+                self.move_to_pose(pre, planning_time=1.5)
+                self._check_held(item, held.grip_rel, "carry")
+                self._attach_held(small, rel)
+                self.move_to_pose(place, screw=True)
+            except HandoverFailed as exc:
+                if "slip" in str(exc) or "fell" in str(exc):
+                    raise
+                errors.append(str(exc))
+                continue
+            placed = True
+            break
+        if not placed:
+            self._detach_all()
+            kind = "unreachable" if all(e == "no IK" for e in errors) else "planning failed"
+            raise HandoverFailed(f"{kind}: cannot bring the {item} to {where} "
+                                 f"({'; '.join(errors[-2:])})")
+        # release gently: open just clear of the object, let it settle, then open fully
+        self.set_gripper(min(FINGER_OPEN, held.grasp.width / 2 + 0.012), steps=150)
+        self.table.step(60)
+        self._spend(60)
+        self._detach_all()
+        self.open_gripper()
+        tcp = self.table.tcp_pose()
+        released = tcp * rel                  # where the robot believes it released the object
+        back = approach
+        try:
+            self.move_to_pose(sapien.Pose(tcp.p - back * 0.10, tcp.q), screw=True)
+        except HandoverFailed:
+            pass
+        # the delivered object is now an obstacle on the way home
+        name = f"obj:{item}"
+        self.planner.planning_world.add_object(_box_object(name, np.array([l, w, h]) / 2 + 0.01, released))
+        self._object_names.append(name)
+        if back[2] > -0.5:   # retreated sideways: also rise before going home
+            try:
+                tcp = self.table.tcp_pose()
+                self.move_to_pose(sapien.Pose(tcp.p + [0, 0, 0.08], tcp.q), screw=True)
+            except HandoverFailed:
+                pass
+        self.go_home()
+
+    def recover(self) -> None:
+        """After a failure: let go of anything attached, open, rise and go home (best effort)."""
+        self._detach_all()
+        try:
+            self.open_gripper()
+            self._back_off()
+        except HandoverFailed:
+            pass
+
+    def palm_candidates(self, held: Held, to: str) -> list[tuple[sapien.Pose, np.ndarray]]:
+        return palm_placements(held.grasp, self.table.user(to), held.extents, self.table.tcp_pose(),
+                               held.rel)
+
+    def table_candidates(self, held: Held, xy: tuple[float, float]) -> list[tuple[sapien.Pose, np.ndarray]]:
+        return table_placements(held.extents[2], xy, self._relative(held.item),
+                                self.table.object_pose(held.item))
+
+    def _attach_held(self, size, rel: sapien.Pose) -> None:
+        """Attach the held object's box to the TCP; it may touch the hand and the fingers.
+
+        (mplib's auto touch_links only allows the links that collide at attach time, so a
+        box turned against the finger axis, e.g. a round object closed on at any yaw, made
+        every IK at the palm fail with a finger-box "collision".)
+        """
+        from mplib.collision_detection import fcl
+        self.planner.planning_world.attach_object(
+            "held", fcl.Box(np.asarray(size, dtype=float)), self.planner.robot.get_name(),
+            self.planner.move_group_link_id, _mp(rel), list(HELD_TOUCH_LINKS))
+
+    def _detach_all(self) -> None:
+        world = self.planner.planning_world
+        for name in list(world.get_object_names()):
+            if world.is_object_attached(name):
+                world.detach_object(name, True)
