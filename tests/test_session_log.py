@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from agent.dialogue.session_log import SessionLog, TurnRecord, list_sessions, read_records, summarise
+from agent.dialogue.session_log import Header, SessionLog, TurnRecord, list_sessions, read_records, summarise
 
 PROJECT = Path(__file__).resolve().parent.parent
 HANDOVER = str(PROJECT / ".venv" / "bin" / "handover")
@@ -82,7 +82,7 @@ def _turn(number: int, user: str, rr: float | None) -> dict:
 
 
 def test_torn_last_line_is_skipped(tmp_path):
-    log = SessionLog(tmp_path, {"scene": ["bottle", "apple"], "users": ["host"], "speaker": "host"})
+    log = SessionLog(tmp_path, Header(("bottle", "apple"), ("host",), "host"))
     log.append(_turn(1, "I am thirsty", None))
     log.append(_turn(2, "yes", 0.5))
     log.close()
@@ -99,10 +99,33 @@ def test_torn_last_line_is_skipped(tmp_path):
 
 
 def test_torn_line_with_invalid_utf8_is_skipped(tmp_path):
-    log = SessionLog(tmp_path, {"scene": ["cup"], "users": ["host"], "speaker": "host"})
+    log = SessionLog(tmp_path, Header(("cup",), ("host",), "host"))
     log.append(_turn(1, "café ☕", 1.0))
     log.close()
     with open(log.path, "ab") as handle:   # cut in the middle of a multi-byte character
         handle.write('{"event": "turn", "user": "☕'.encode()[:-1])
     summary = summarise(log.path)
     assert summary.turns == 1 and summary.mrr == 1.0
+
+
+def test_odd_files_in_the_sessions_directory_are_skipped(tmp_path):
+    good = SessionLog(tmp_path, Header(("cup",), ("host",), "host"))
+    good.append(_turn(1, "a cup", 1.0))
+    good.close()
+    (tmp_path / "list.jsonl").write_text("[1, 2]\n")
+    (tmp_path / "bad-rr.jsonl").write_text(json.dumps({"event": "start", "time": 1.0, "scene": []}) + "\n"
+                                           + json.dumps({**_turn(1, "x", None), "rr": "x"}) + "\n")
+    (tmp_path / "huge-time.jsonl").write_text('{"event": "start", "time": 1e400, "scene": []}\n')
+    (tmp_path / "x.jsonl").mkdir()
+    found = {s.id: s for s in list_sessions(tmp_path)}
+    assert good.id in found and found[good.id].mrr == 1.0
+    assert "huge-time" not in found and len(found) == 2   # the bad rr is skipped, its session kept
+
+
+def test_chat_checks_its_sessions_directory_before_loading(tmp_path):
+    regular = tmp_path / "a-file"
+    regular.write_text("")
+    done = subprocess.run([HANDOVER, "chat", "--no-sim", "--sessions", str(regular)], input="hello\n",
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 2 and "not a directory" in done.stderr
+    assert "Traceback" not in done.stderr and "robot:" not in done.stdout

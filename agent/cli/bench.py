@@ -143,6 +143,7 @@ def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
         times = []
         for case in chosen:
             manager = learned.manager(case.scene, case.users, case.speaker)
+            manager.look()  # the session's table is laid out when it starts, not in a turn
             t0 = time.perf_counter()
             manager.turn(case.text)
             times.append((time.perf_counter() - t0) * 1000)

@@ -28,7 +28,6 @@ from agent.evaluation.cases import InputError
 
 DEFAULT_CATEGORIES = ("food", "kitchen", "indoor")
 ECHO_CHARS = 160          # how much of a piped line is echoed back
-LOG_TEXT_CHARS = 2000     # how much of a line that crashed a turn goes into the log
 POINT_NOISE_DEG = 3.0     # a person's pointing error in the chat, degrees (root mean square)
 
 HELP = """\
@@ -182,9 +181,9 @@ class Chat:
     def note(self, text: str) -> None:
         self.console.print(f"[dim]{escape(text)}[/dim]")
 
-    def _log(self, record: dict) -> None:
+    def _log(self, write, *args) -> None:
         try:
-            self.log.append(record)
+            write(*args)
         except Exception:  # noqa: BLE001 - a full disk must not end the chat
             pass
 
@@ -214,7 +213,7 @@ class Chat:
             self.console.print(escape(HELP))
         else:
             self.note(f"unknown command {printable(name, 40)}: try /help")
-        self._log({"event": "command", "command": name, "time": time.time()})
+        self._log(self.log.append_command, name)
         return True
 
     def point(self, words: list[str]) -> None:
@@ -279,8 +278,7 @@ class Chat:
                      style="bold red")
         except Exception:  # noqa: BLE001
             pass
-        self._log({"event": "error", "user": text[:LOG_TEXT_CHARS], "time": time.time(),
-                   "error": f"{type(exc).__name__}: {exc}"[:LOG_TEXT_CHARS]})
+        self._log(self.log.append_error, text, exc)
 
     def show(self, turn) -> None:
         from agent.dialogue.decision import Action
@@ -299,8 +297,7 @@ class Chat:
         session = self.session
         requests = len(session.rrs)
         mrr = f"{session.mrr:.3f}" if session.mrr is not None else "-"
-        self._log({"event": "end", "time": time.time(), "turns": session.turns,
-                   "requests": requests, "session_mrr": session.mrr})
+        self._log(self.log.append_end, session.turns, requests, session.mrr)
         self.say(f"Goodbye. Session MRR {mrr} over {requests} request{'s' if requests != 1 else ''}.")
         self.console.print(f"session log: {escape(str(self.log.path))}")
 
@@ -348,6 +345,11 @@ def _build(args, console: Console, scene, users, speaker):
 
 def run_chat(args) -> int:
     scene, users, speaker = scene_and_people(args)  # InputError -> one line, exit 2 (cli.main)
+    from agent.dialogue.session_log import writable_sessions_dir
+    try:  # checked before anything loads
+        sessions = writable_sessions_dir(getattr(args, "sessions", None))
+    except ValueError as error:
+        raise InputError(str(error)) from None
     console = _console()
     from agent.cli.voice import open_voice
     voice = open_voice(args, console, users, scene)  # None when typing; InputError -> one line, exit 2
@@ -387,10 +389,9 @@ def run_chat(args) -> int:
         else:
             learned, robot, kind, notices = pending.result()
         loaded_s = time.perf_counter() - started
-        from agent.dialogue.session_log import SessionLog, sessions_dir
-        log = SessionLog(sessions_dir(getattr(args, "sessions", None)),
-                         {"scene": list(scene), "users": list(users), "speaker": speaker,
-                          "robot": kind, "rendering": bool(robot and robot.rendering)})
+        from agent.dialogue.session_log import Header, SessionLog
+        log = SessionLog(sessions,
+                         Header(tuple(scene), tuple(users), speaker, kind, bool(robot and robot.rendering)))
         look = None
         if robot is not None:  # point into what the robot's camera sees
             from agent.dialogue.world_view import perceived_view

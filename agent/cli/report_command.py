@@ -3,18 +3,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from agent.evaluation.report import (
-    DEFAULT_CORPORA,
-    Learning,
-    build_report,
-    write_report,
-)
 from grounding.store import CORPORA_DIR
 
 
 def run(args) -> int:
+    # the models load here, not when the command line is parsed (the chat greets first)
     from rich.progress import Progress
 
+    from agent.evaluation.report import DEFAULT_CORPORA, Learning, build_report, write_report
     from agent.learning.artefacts import dialogue_calibration, ranker, trained
     corpora = [Path(p) for p in (args.corpus or DEFAULT_CORPORA)]
     out = Path(args.out)

@@ -25,13 +25,16 @@ import time
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
 from grounding.store import PROJECT_DIR
-from nlu.sound_alike import Hearing
+
+if TYPE_CHECKING:  # spaCy and the voice models load when the bench runs, not at start-up
+    from nlu.sound_alike import Hearing
 
 HOTWORDS = ("none", "people", "people+items")
 NUMBERS = "zero one two three four five six seven eight nine ten eleven twelve".split()
