@@ -51,4 +51,4 @@ $(VENV)/.voice-installed: pyproject.toml $(INSTALLED)
 	@touch $@
 
 clean:
-	rm -rf .cache $(VENV)
+	rm -rf $(VENV)  # built models stay in ~/.cache/handover (HANDOVER_CACHE)

@@ -9,15 +9,27 @@ import tempfile
 from pathlib import Path
 from types import ModuleType
 
-PROJECT_DIR = Path(__file__).resolve().parent.parent
-CORPORA_DIR = PROJECT_DIR / "corpora"
+# The corpora ship as package data beside the code, in a checkout and in an installed copy alike.
+CORPORA_DIR = Path(__file__).resolve().parent.parent / "corpora"
+
+
+def _user_dir(variable: str, xdg: str, default: str) -> Path:
+    """A per-user directory: the variable if set, else handover/ in the XDG base directory."""
+    if os.environ.get(variable):
+        return Path(os.environ[variable])
+    return Path(os.environ.get(xdg) or Path.home() / default) / "handover"
 
 
 def cache_dir() -> Path:
-    """Built models and caches; HANDOVER_CACHE overrides the project-local default."""
-    path = Path(os.environ.get("HANDOVER_CACHE", PROJECT_DIR / ".cache"))
+    """Built models and caches (rebuilt when missing): HANDOVER_CACHE, else ~/.cache/handover."""
+    path = _user_dir("HANDOVER_CACHE", "XDG_CACHE_HOME", ".cache")
     path.mkdir(parents=True, exist_ok=True)
     return path
+
+
+def data_dir() -> Path:
+    """What a user keeps (session logs): HANDOVER_DATA, else ~/.local/share/handover."""
+    return _user_dir("HANDOVER_DATA", "XDG_DATA_HOME", ".local/share")
 
 
 def write_atomic(path: Path, data: bytes) -> None:

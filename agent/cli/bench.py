@@ -33,7 +33,7 @@ from pathlib import Path
 
 from grounding.embeddings import forget_sentences
 from grounding.ranking import catalog_evidence
-from grounding.store import CORPORA_DIR, PROJECT_DIR
+from grounding.store import CORPORA_DIR
 
 TARGETS = {"warm_turn_p95_ms": 25.0, "cold_start_s": 8.0, "eval_instructions_per_s": 200.0}
 COLD_ITEMS = "bottle,apple,book,cup,banana"
@@ -68,7 +68,7 @@ def cold_start_once(env: dict) -> dict:
     how = "handover chat --no-sim (pipe)"
     started = time.perf_counter()
     proc = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                            stderr=subprocess.DEVNULL, env=env, cwd=PROJECT_DIR)
+                            stderr=subprocess.DEVNULL, env=env, cwd=env["HANDOVER_SESSIONS"])
     proc.stdin.write(b"I am thirsty\n")
     proc.stdin.flush()
     greeting = reply = None
@@ -251,7 +251,7 @@ def profile(part: str, top: int = 12) -> dict:
         script.write_text(_PROFILE_SNIPPETS[part])
         proc = subprocess.run([str(spy), "record", "--format", "raw", "--rate", "100", "--nonblocking",
                                "-o", str(raw), "--", sys.executable, str(script)],
-                              capture_output=True, text=True, cwd=PROJECT_DIR, timeout=900)
+                              capture_output=True, text=True, timeout=900)
         if not raw.exists():
             return {"error": f"py-spy failed: {proc.stderr.strip()[-300:]}"}
         inclusive, own, total = Counter(), Counter(), 0

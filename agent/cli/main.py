@@ -134,7 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--users", default="host,Furong", help="people at the table (default host,Furong)")
     chat.add_argument("--speaker", help="who is typing (default: the first user)")
     chat.add_argument("--no-sim", action="store_true", help="text only: no physics simulation")
-    chat.add_argument("--sessions", help="where session logs go (default ./sessions)")
+    chat.add_argument("--sessions", help="where session logs go (default ~/.local/share/handover/sessions)")
     voice.add_chat_options(chat)
     chat.set_defaults(handler=_chat)
 
@@ -166,7 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
     simulate.set_defaults(handler=_simulate)
 
     sessions = sub.add_parser("sessions", help="list past chat sessions with their MRR")
-    sessions.add_argument("--dir", help="the sessions directory (default ./sessions)")
+    sessions.add_argument("--dir", help="the sessions directory (default ~/.local/share/handover/sessions)")
     sessions.set_defaults(handler=_sessions)
 
     from agent.cli import bench, sim_command

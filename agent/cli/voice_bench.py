@@ -31,7 +31,7 @@ from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
-from grounding.store import PROJECT_DIR
+from grounding.store import CORPORA_DIR
 
 if TYPE_CHECKING:  # spaCy and the voice models load when the bench runs, not at start-up
     from nlu.sound_alike import Hearing
@@ -112,7 +112,7 @@ def wer(pairs: list[tuple[str, str]]) -> float:
 
 def speech_tool():
     """corpora/tools/make_speech.py as a module (it is a script, outside the packages)."""
-    path = PROJECT_DIR / "corpora" / "tools" / "make_speech.py"
+    path = CORPORA_DIR / "tools" / "make_speech.py"
     spec = importlib.util.spec_from_file_location("make_speech", path)
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)

@@ -11,7 +11,7 @@ from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from grounding.store import PROJECT_DIR
+from grounding.store import data_dir
 
 if TYPE_CHECKING:  # the chat checks its sessions directory before spaCy loads
     from agent.dialogue.decision import Turn
@@ -21,7 +21,7 @@ LOG_TEXT_CHARS = 2000     # how much of a line that crashed a turn goes into the
 
 
 def sessions_dir(path: str | Path | None = None) -> Path:
-    return Path(path or os.environ.get("HANDOVER_SESSIONS") or PROJECT_DIR / "sessions")
+    return Path(path or os.environ.get("HANDOVER_SESSIONS") or data_dir() / "sessions")
 
 
 @dataclass(frozen=True)
