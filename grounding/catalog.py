@@ -5,10 +5,11 @@ from dataclasses import dataclass
 from functools import lru_cache
 from itertools import combinations
 from pathlib import Path
+from typing import Annotated, Literal
 
-import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from grounding.store import CORPORA_DIR
+from grounding.store import CORPORA_DIR, InputError, read_yaml
 
 CATALOG_PATH = CORPORA_DIR / "objects.yaml"
 
@@ -60,28 +61,87 @@ class Catalog:
         return [name for name in names if name not in known]
 
 
-def _item(record: dict) -> Item:
-    return Item(
-        name=record["name"],
-        category=record["category"],
-        aliases=tuple(record.get("aliases", ())),
-        hypernyms=tuple(record.get("hypernyms", ())),
-        uses=tuple(record.get("uses", ())),
-        needs=tuple(record.get("needs", ())),
-        description=record["description"],
-        colour=record["colour"]["name"],
-        rgb=tuple(record["colour"]["rgb"]),
-        shape=record["shape"],
-        size=tuple(record["size"]),
-    )
+Words = tuple[str, ...]
+Share = Annotated[float, Field(strict=True, ge=0, le=1)]  # strict: true/"0.5" are not numbers
+Metres = Annotated[float, Field(strict=True, gt=0)]
+
+
+class _Entry(BaseModel):
+    model_config = ConfigDict(extra="forbid")  # a misspelt key is an error, not a missing field
+
+
+class _Colour(_Entry):
+    name: str
+    rgb: tuple[Share, Share, Share]
+
+
+class _Item(_Entry):
+    name: str = Field(min_length=1)
+    category: str
+    aliases: Words = ()
+    hypernyms: Words = ()
+    uses: Words = ()
+    needs: Words = ()
+    description: str = Field(min_length=1)
+    colour: _Colour
+    shape: Literal["box", "cylinder", "sphere", "capsule"]  # the simulator's proxies
+    size: tuple[Metres, Metres, Metres]
+
+
+class _File(_Entry):
+    users: Words = Field(min_length=1)
+    speaker: str
+    categories: Words = Field(min_length=1)
+    items: tuple[_Item, ...] = Field(min_length=1)
+
+
+def _entry(data, index) -> str:
+    name = data["items"][index].get("name") if isinstance(data["items"][index], dict) else None
+    return f"item {index + 1}" + (f" ({name!r})" if isinstance(name, str) else "")
+
+
+def _problem(error: ValidationError, data) -> str:
+    """Pydantic's first complaint in one line: the entry, the field, what is wrong."""
+    first = error.errors()[0]
+    where = first["loc"]
+    in_item = len(where) > 1 and where[0] == "items"
+    entry = _entry(data, where[1]) if in_item else ""
+    field = ".".join(map(str, where[2:] if in_item else where))
+    said = first["msg"].replace("a valid tuple", "a list").split(" or instance of")[0]  # in YAML's words
+    return ", ".join(filter(None, [entry, f"'{field}'" if field else ""])) + f": {said}"
+
+
+def _checked(data, path: Path) -> _File:
+    if not isinstance(data, dict):
+        raise InputError(f"{path}: expected a mapping with users, speaker, categories and items")
+    try:
+        file = _File.model_validate(data)
+    except ValidationError as error:
+        raise InputError(f"{path}: {_problem(error, data)}") from None
+    if file.speaker not in file.users:
+        raise InputError(f"{path}: 'speaker' {file.speaker!r} is not one of the users {list(file.users)}")
+    seen: set[str] = set()
+    for index, item in enumerate(file.items):
+        if item.name in seen:
+            raise InputError(f"{path}: {_entry(data, index)}: the name is already used by another item")
+        seen.add(item.name)
+        if item.category not in file.categories:
+            raise InputError(f"{path}: {_entry(data, index)}: 'category' {item.category!r} is not one "
+                             f"of the categories {list(file.categories)}")
+    return file
 
 
 @lru_cache(maxsize=4)
-def load_catalog(path: Path = CATALOG_PATH) -> Catalog:
-    data = yaml.safe_load(Path(path).read_text())
+def load_catalog(path: Path | None = None) -> Catalog:
+    """The catalog in `path` (default CATALOG_PATH); InputError, naming the entry and field,
+    for anything malformed."""
+    path = path or CATALOG_PATH
+    file = _checked(read_yaml(path), path)
     return Catalog(
-        items=tuple(_item(record) for record in data["items"]),
-        categories=tuple(data["categories"]),
-        users=tuple(data["users"]),
-        speaker=data["speaker"],
+        items=tuple(Item(name=i.name, category=i.category, aliases=i.aliases, hypernyms=i.hypernyms,
+                         uses=i.uses, needs=i.needs, description=i.description, colour=i.colour.name,
+                         rgb=i.colour.rgb, shape=i.shape, size=i.size) for i in file.items),
+        categories=file.categories,
+        users=file.users,
+        speaker=file.speaker,
     )

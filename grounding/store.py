@@ -1,16 +1,63 @@
-"""Where the project's data and built artefacts live, and how files are written safely."""
+"""Where the project's data and built artefacts live, and how files are read and written safely."""
 from __future__ import annotations
 
 import ast
 import hashlib
 import inspect
 import os
+import stat
 import tempfile
 from pathlib import Path
 from types import ModuleType
 
+import yaml
+
 # The corpora ship as package data beside the code, in a checkout and in an installed copy alike.
 CORPORA_DIR = Path(__file__).resolve().parent.parent / "corpora"
+MAX_FILE_BYTES = 50_000_000
+
+
+class InputError(Exception):
+    """Bad input, with a message meant for the person who wrote the file."""
+
+
+def read_text(path: Path) -> str:
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{path}: is a directory, not a file")
+    if not path.exists():
+        raise InputError(f"{path}: no such file")
+    if not path.is_file():  # a FIFO would block, a device never ends
+        raise InputError(f"{path}: not a regular file")
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise InputError(f"{path}: larger than {MAX_FILE_BYTES // 1_000_000} MB")
+    data = path.read_bytes()
+    if b"\x00" in data:
+        raise InputError(f"{path}: this is a binary file, not text")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise InputError(f"{path}: not UTF-8 text (byte {error.start})") from None
+
+
+def read_yaml(path: Path, loader: type[yaml.SafeLoader] = yaml.SafeLoader):
+    """A file's YAML document, with errors that name the file and line."""
+    text = read_text(path)
+    try:
+        reader = loader(text)  # the reader rejects unprintable characters as it is made
+    except yaml.YAMLError as error:
+        raise InputError(f"{path}: not valid YAML ({str(error).splitlines()[-1].strip()})") from None
+    try:
+        return reader.get_single_data()
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        at = f":{mark.line + 1}" if mark is not None else ""
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise InputError(f"{path}{at}: not valid YAML ({problem})") from None
+    except RecursionError:  # the composer recurses once per level of nesting
+        raise InputError(f"{path}:{reader.get_mark().line + 1}: nested too deeply to read") from None
+    finally:
+        reader.dispose()
 
 
 def _user_dir(variable: str, xdg: str, default: str) -> Path:
@@ -32,8 +79,28 @@ def data_dir() -> Path:
     return _user_dir("HANDOVER_DATA", "XDG_DATA_HOME", ".local/share")
 
 
+def check_writable(path: Path) -> None:
+    """InputError unless `path` is a regular file or can be one: write_atomic's rename would
+    replace a device node or a symbolic link with a file, and a directory fails only then."""
+    path = Path(path)
+    try:
+        mode = path.lstat().st_mode
+    except (FileNotFoundError, NotADirectoryError):
+        mode = stat.S_IFREG  # a new file, if its folder can be made
+    if stat.S_ISLNK(mode):
+        raise InputError(f"{path}: is a symbolic link; give the path of a regular file")
+    if stat.S_ISDIR(mode):
+        raise InputError(f"{path}: is a directory, not a file to write")
+    if not stat.S_ISREG(mode):
+        raise InputError(f"{path}: not a regular file (a device, pipe or socket); only files are written")
+    folder = next(p for p in path.absolute().parents if p.exists())
+    if not folder.is_dir():
+        raise InputError(f"{path}: {folder} is not a directory")
+
+
 def write_atomic(path: Path, data: bytes) -> None:
     """Write via a temporary file and rename, so a crash never leaves half a file."""
+    check_writable(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
     try:

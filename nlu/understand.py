@@ -5,6 +5,8 @@ import re
 import unicodedata
 from dataclasses import replace
 
+import numpy as np
+from sklearn.pipeline import Pipeline
 from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.tokens import Doc, Token
 
@@ -78,7 +80,12 @@ def _governing_verb(token: Token | None) -> Token | None:
 
 def _looks_unknown(doc: Doc, model: nlu_model.NluModel, users: tuple[str, ...]) -> bool:
     """Foreign text and gibberish: no English stop word (spaCy's list) and mostly words that
-    neither the training corpus, the catalog nor the users' names contain."""
+    neither the training corpus, the catalog nor the users' names contain. Noise first: mostly
+    replacement characters, symbols and stray letters is no English, whatever lone "I" it holds."""
+    tokens = [t for t in doc if not (t.is_punct or t.is_space or t.like_num)]
+    junk = [t for t in tokens if t.lower_ not in STOP_WORDS and not (t.is_alpha and len(t) > 1)]
+    if len(junk) * 2 > len(tokens):
+        return True
     words = [t for t in doc if t.is_alpha]
     if not words or any(t.lower_ in STOP_WORDS for t in words):
         return not words
@@ -87,6 +94,16 @@ def _looks_unknown(doc: Doc, model: nlu_model.NluModel, users: tuple[str, ...]) 
     known = [f"w:{t.lower_}" in vocabulary or t.lower_ in names or t.lemma_.lower() in model.object_words
              for t in words]
     return sum(known) / len(known) < MIN_KNOWN_WORDS
+
+
+def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
+    """A fitted DictVectorizer + multinomial LogisticRegression's class scores for one row, as
+    its decision_function computes them: sklearn's per-call validation costs milliseconds a turn."""
+    vectorizer, classifier = (step for _, step in pipeline.steps)
+    known = sorted((vectorizer.vocabulary_[name], value) for name, value in row.items()
+                   if name in vectorizer.vocabulary_)
+    columns = [column for column, _ in known]
+    return classifier.coef_[:, columns] @ np.array([value for _, value in known]) + classifier.intercept_
 
 
 def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
@@ -143,7 +160,9 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
     tags = ["none" if i in negated else tag for i, tag in enumerate(tags)]
 
     bag = nlu_model.bag_of_words(doc)
-    probabilities = model.intent.predict_proba([bag])[0]
+    scores = _class_scores(model.intent, bag)
+    probabilities = np.exp(scores - scores.max())
+    probabilities /= probabilities.sum()  # multinomial logistic regression, as predict_proba
     best = probabilities.argmax()
     intent, confidence = model.intent.classes_[best], float(probabilities[best])
     item = _item_words(doc, tags, item_probability)
@@ -169,7 +188,7 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
 
     request_type = None
     if item and kind in {Kind.REQUEST, Kind.NO_INFO}:
-        request_type = RequestType(model.request_type.predict(
-            [nlu_model.type_features(doc, tags, model.object_words)])[0])
+        scores = _class_scores(model.request_type, nlu_model.type_features(doc, tags, model.object_words))
+        request_type = RequestType(model.request_type.classes_[scores.argmax()])
     return Understanding(text=text, kind=kind, request_type=request_type, item=item, target=target,
                          negated=negated_words, command=command, confidence=confidence)

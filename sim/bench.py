@@ -12,16 +12,18 @@ import sys
 import time
 import zlib
 from collections import defaultdict
+from functools import lru_cache, partial
 
 import numpy as np
 
 from grounding.catalog import load_catalog
 from grounding.perception import compare
-from sim.handover import HandoverSimulator
+from sim.handover import HandoverResult, HandoverSimulator
 from sim.perceive import perceive
 from sim.quiet import silenced
 
 SCENE_SIZE = 6
+USERS = ("host", "Furong")  # HandoverSimulator's default users
 
 
 def scene_for(item: str, seed: int, n: int = SCENE_SIZE) -> list[str]:
@@ -58,34 +60,51 @@ def perception_numbers(sim: HandoverSimulator, scenes: int = 5, n_items: int = 1
     }
 
 
-def run(items: list[str], trials: int, render: bool | None, verbose: bool) -> dict:
-    t_build = time.perf_counter()
+@lru_cache(maxsize=2)
+def simulator(render: bool | None) -> HandoverSimulator:
+    """This process's simulator, reset for every trial: a build compiles the renderer's shaders."""
     with silenced():
-        sim = HandoverSimulator(scene_for(items[0], 0), seed=0, render=render, quiet=True)
+        return HandoverSimulator(scene_for(load_catalog().names[0], 0), users=USERS, seed=0,
+                                 render=render, quiet=True)
+
+
+def trial(job: tuple[str, str, int], render: bool | None, verbose: bool) -> tuple[HandoverResult, list[float]]:
+    """One seeded handover (item, user, seed) on this process's simulator, and its frames' render times."""
+    item, user, seed = job
+    sim = simulator(render)
+    camera = sim.table.camera
+    frames = len(camera.render_times) if camera is not None else 0
+    with silenced():
+        sim.reset(seed=seed, items=scene_for(item, seed))
+        res = sim.handover(item, user)
+    if verbose:
+        print(f"{item:15s} -> {user:7s} seed {seed}: {'ok ' if res.success else 'FAIL'} "
+              f"{res.grasp:4s} d={res.distance_m:.3f} wall={res.wall_s:.2f}s {res.reason}",
+              file=sys.stderr, flush=True)
+    return res, camera.render_times[frames:] if camera is not None else []
+
+
+def run(items: list[str], trials: int, render: bool | None, verbose: bool, map_trials=None) -> dict:
+    """`map_trials(fn, jobs)` runs fn on each (item, user, seed) and returns the results in order
+    (default: one by one here; the CLI passes a parallel sweep)."""
+    t_build = time.perf_counter()
+    sim = simulator(render)  # here first: it checks the assets before any worker builds one
     build_s = time.perf_counter() - t_build
+    jobs = [(item, user, seed) for item in items for user in USERS for seed in range(trials)]
+    work = partial(trial, render=render, verbose=verbose)
+    done = map_trials(work, jobs) if map_trials else [work(job) for job in jobs]
     per = defaultdict(lambda: defaultdict(lambda: [0, 0]))
     walls, sims, failures = [], [], []
-    for item in items:
-        for user in sim.users:
-            for seed in range(trials):
-                with silenced():
-                    sim.reset(seed=seed, items=scene_for(item, seed))
-                    res = sim.handover(item, user)
-                per[item][user][1] += 1
-                per[item][user][0] += int(res.success)
-                walls.append(res.wall_s)
-                sims.append(res.sim_s)
-                if not res.success:
-                    failures.append({"item": item, "to": user, "seed": seed, "grasp": res.grasp,
-                                     "reason": res.reason, "distance_m": round(res.distance_m, 3)})
-                if verbose:
-                    print(f"{item:15s} -> {user:7s} seed {seed}: {'ok ' if res.success else 'FAIL'} "
-                          f"{res.grasp:4s} d={res.distance_m:.3f} wall={res.wall_s:.2f}s {res.reason}",
-                          file=sys.stderr, flush=True)
-    render_s = None
-    if sim.table.camera is not None:
-        rt = sim.table.camera.render_times[1:]
-        render_s = round(statistics.median(rt), 4) if rt else None
+    for (item, user, seed), (res, _) in zip(jobs, done):
+        per[item][user][1] += 1
+        per[item][user][0] += int(res.success)
+        walls.append(res.wall_s)
+        sims.append(res.sim_s)
+        if not res.success:
+            failures.append({"item": item, "to": user, "seed": seed, "grasp": res.grasp,
+                             "reason": res.reason, "distance_m": round(res.distance_m, 3)})
+    rt = [t for _, times in done for t in times]
+    render_s = round(statistics.median(rt), 4) if rt else None
     with silenced():
         perc = perception_numbers(sim)
     total = sum(v[1] for u in per.values() for v in u.values())

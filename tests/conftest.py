@@ -1,5 +1,4 @@
 """Shared test set-up: the real models, built once by `make` (or on first use)."""
-import os
 from pathlib import Path
 
 import pytest

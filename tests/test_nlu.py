@@ -1,5 +1,4 @@
 """understand() on every kind and request type, target resolution, and the CRF's life cycle."""
-import json
 import os
 import shutil
 import subprocess
@@ -126,3 +125,20 @@ def test_corrupt_model_is_rebuilt_with_a_notice(tmp_path):
     assert "notice: the NLU model is unreadable" in result.stderr
     assert "Traceback" not in result.stderr
     assert nlu_model._read(model_file) is not None
+
+
+def test_class_scores_are_the_classifiers_own():
+    """understand() scores the two classifiers itself (sklearn's per-call checks cost ms a turn)."""
+    import numpy as np
+
+    from nlu import model as nlu_model
+    from nlu.parse import parse_many
+    from nlu.understand import _class_scores
+
+    model = nlu_model.load()
+    docs = parse_many(["I am thirsty", "no, something sour", "grab the cup", "yes please", "xyzzy"])
+    for doc in docs:
+        bag = nlu_model.bag_of_words(doc)
+        assert np.allclose(_class_scores(model.intent, bag), model.intent.decision_function([bag])[0])
+        row = nlu_model.type_features(doc, ["none"] * len(doc), model.object_words)
+        assert np.allclose(_class_scores(model.request_type, row), model.request_type.decision_function([row])[0])

@@ -2,11 +2,19 @@
 from __future__ import annotations
 
 import argparse
+import json
+import logging
+import math
 import sys
+from contextlib import contextmanager
+from dataclasses import asdict
 from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
+from agent.cli.outcome import add_json, add_thresholds, verdict
+from agent.evaluation import sweep
 from agent.evaluation.cases import InputError
+from grounding.store import check_writable
 
 MAX_DRAWS = 1000  # eval --draws: noise draws per pointing case
 
@@ -19,6 +27,8 @@ def _version() -> str:
 
 
 def _eval(args) -> int:
+    from functools import partial
+
     from rich.console import Console
     from rich.progress import Progress
 
@@ -29,20 +39,30 @@ def _eval(args) -> int:
 
     if not 1 <= args.draws <= MAX_DRAWS:
         raise InputError(f"--draws must be from 1 to {MAX_DRAWS}")
+    if args.json and (args.modes or args.calibrate):
+        raise InputError("--json prints the eval table only: it does not go with --modes or --calibrate")
+    if args.out:
+        check_writable(Path(args.out))  # now, not after the run
     cases = eval_cases(Path(args.corpus))
     grounding = trained().grounding
-    with Progress(transient=True, disable=args.quiet) as progress:
-        analyses = evaluate.analyse(cases, grounding.words, progress)
-    results = [evaluate.score(a, grounding) for a in analyses]
+    with Progress(console=Console(stderr=True), transient=True, disable=args.quiet) as progress:
+        work = partial(sweep.scored, grounding=grounding)
+        results = list(sweep.sweep(work, cases, args.jobs, args.backend, progress))
+    analyses = [r.analysis for r in results]
     if args.out:
         evaluate.write_predictions(results, Path(args.out))
-    Console().print(eval_table(evaluate.summarise(results), title=f"handover eval {args.corpus}"))
+    rows = evaluate.summarise(results)
+    if args.json:
+        print(json.dumps({"corpus": args.corpus, "rows": [asdict(row) for row in rows]}))
+    else:
+        Console().print(eval_table(rows, title=f"handover eval {args.corpus}"))
     if args.modes or args.calibrate:
-        return _modes(args, analyses, grounding.weights)
-    return 0
+        _modes(args, analyses, grounding.weights)
+    overall = rows[-1]  # "all", or the one type there is
+    return verdict({"mrr": overall.mrr, "slot": overall.slot_accuracy, "top1": overall.top1}, args)
 
 
-def _modes(args, analyses, weights) -> int:
+def _modes(args, analyses, weights) -> None:
     from rich.console import Console
 
     from agent.evaluation import gesture_modes as modes
@@ -57,7 +77,6 @@ def _modes(args, analyses, weights) -> int:
         console.print(modes.modes_table(prepared, f"modes at the best setting, {args.corpus}", width, epsilon))
     if args.modes:
         console.print(modes.modes_table(prepared, f"language / gesture / combined, {args.corpus}"))
-    return 0
 
 
 def _train(args) -> int:
@@ -93,6 +112,9 @@ def _sessions(args) -> int:
 
     directory = sessions_dir(args.dir)
     found = list_sessions(directory)
+    if args.json:
+        print(json.dumps({"dir": str(directory), "sessions": [asdict(s) for s in found]}, default=str))
+        return 0
     if not found:
         print(f"no sessions in {directory}")
         return 0
@@ -108,13 +130,21 @@ def _chat(args) -> int:
 def _dialogues(args) -> int:
     from agent.evaluation.suites import run_suites
     from agent.learning.artefacts import trained
-    return run_suites([Path(p) for p in args.paths], trained(), verbose=args.verbose)
+    if args.json and args.verbose:
+        raise InputError("--json prints the results only: it does not go with --verbose")
+    return run_suites([Path(p) for p in args.paths], trained(), verbose=args.verbose,
+                      jobs=args.jobs, backend=args.backend, as_json=args.json)
 
 
 def _simulate(args) -> int:
     from agent.evaluation.simulated_user import run_episodes
     from agent.learning.artefacts import trained
-    return run_episodes(Path(args.episodes), trained(), Path(args.out) if args.out else None)
+    if args.out:
+        check_writable(Path(args.out))  # now, not after the run
+    summary = run_episodes(Path(args.episodes), trained(), Path(args.out) if args.out else None,
+                           jobs=args.jobs, backend=args.backend, as_json=args.json)
+    return verdict({"success": summary.success_rate, "mrr": summary.mrr,
+                    "proposals": summary.mean_proposals, "questions": summary.mean_questions}, args)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -122,6 +152,12 @@ def build_parser() -> argparse.ArgumentParser:
         prog="handover",
         description="A robot assistant that works out which object you want and hands it over.")
     parser.add_argument("--version", action="version", version=f"handover {_version()}")
+    # dest log_level, not verbose/quiet: a subcommand's own --verbose/--quiet default would overwrite it
+    loudness = parser.add_mutually_exclusive_group()
+    loudness.add_argument("-v", "--verbose", dest="log_level", action="store_const", const=logging.INFO,
+                          default=logging.WARNING, help="also log what is being done (to stderr)")
+    loudness.add_argument("-q", "--quiet", dest="log_level", action="store_const", const=logging.ERROR,
+                          help="log errors only, and no progress bars (implies eval/report --quiet)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     from agent.cli import (  # light: the voice extra loads only when used
         voice,
@@ -153,25 +189,35 @@ def build_parser() -> argparse.ArgumentParser:
                     help="lines with a gesture: search the gesture width and fusion floor (on a tuning split)")
     ev.add_argument("--draws", type=int, default=1,
                     help="with --modes/--calibrate: point every case N times with fresh noise and average")
+    sweep.add_options(ev)
+    add_json(ev)
+    add_thresholds(ev, {"mrr": 1, "slot": 1, "top1": 1})
     ev.set_defaults(handler=_eval)
 
     dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")
     dialogues.add_argument("paths", nargs="*", default=["corpora/dialogues"])
     dialogues.add_argument("--verbose", "-v", action="store_true", help="print every turn")
+    sweep.add_options(dialogues)
+    add_json(dialogues)
     dialogues.set_defaults(handler=_dialogues)
 
     simulate = sub.add_parser("simulate", help="run simulated users over episodes (JSONL)")
     simulate.add_argument("episodes")
     simulate.add_argument("--out", help="write one result per episode here")
+    sweep.add_options(simulate)
+    add_json(simulate)
+    add_thresholds(simulate, {"success": 1, "mrr": 1}, {"proposals": math.inf, "questions": math.inf})
     simulate.set_defaults(handler=_simulate)
 
     sessions = sub.add_parser("sessions", help="list past chat sessions with their MRR")
     sessions.add_argument("--dir", help="the sessions directory (default ~/.local/share/handover/sessions)")
+    add_json(sessions)
     sessions.set_defaults(handler=_sessions)
 
-    from agent.cli import bench, sim_command
+    from agent.cli import bench, parse_command, sim_command
     from agent.cli import report_command as report
 
+    parse_command.register(sub)
     report.register(sub)
     bench.register(sub)
     sim_command.register(sub)
@@ -180,16 +226,49 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class _PlainFormatter(logging.Formatter):
+    """No colour, no timestamps: "notice: ..." and "error: ..." lines, as the commands printed
+    before they logged."""
+
+    def format(self, record: logging.LogRecord) -> str:
+        name = "notice" if record.levelno == logging.WARNING else record.levelname.lower()
+        return f"{name}: {super().format(record)}"
+
+
+@contextmanager
+def _logging_to_stderr(level: int):
+    """Plain lines on stderr while the command runs; undone afterwards, as tests call main()
+    in-process (a handler left behind would write to their closed capture streams)."""
+    root = logging.getLogger()
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(_PlainFormatter())
+    previous = root.level
+    root.addHandler(handler)
+    root.setLevel(level)
+    try:
+        yield
+    finally:
+        root.removeHandler(handler)
+        root.setLevel(previous)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.log_level >= logging.ERROR and hasattr(args, "quiet"):
+        args.quiet = True  # the global -q also hides eval's and report's progress bars
+    with _logging_to_stderr(args.log_level):
+        return _run(parser, args)
+
+
+def _run(parser: argparse.ArgumentParser, args) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
     try:
         return args.handler(args) or 0
     except InputError as error:
-        print(f"error: {error}", file=sys.stderr)
+        logging.getLogger(__name__).error("%s", error)
         return 2
     except KeyboardInterrupt:
         print("", file=sys.stderr)

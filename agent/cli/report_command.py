@@ -10,10 +10,17 @@ def run(args) -> int:
     # the models load here, not when the command line is parsed (the chat greets first)
     from rich.progress import Progress
 
-    from agent.evaluation.report import DEFAULT_CORPORA, Learning, build_report, write_report
+    from agent.evaluation.report import (
+        DEFAULT_CORPORA,
+        Learning,
+        build_report,
+        check_out,
+        write_report,
+    )
     from agent.learning.artefacts import dialogue_calibration, ranker, trained
     corpora = [Path(p) for p in (args.corpus or DEFAULT_CORPORA)]
     out = Path(args.out)
+    check_out(out)
     model = ranker()
     _, trade_off = dialogue_calibration()
     learning = Learning(trained(), model.cv_mrr, trade_off)

@@ -7,8 +7,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
+import logging
+from functools import partial
 from pathlib import Path
+
+from agent.evaluation import sweep
+
+log = logging.getLogger(__name__)
 
 
 def register(subparsers) -> None:
@@ -32,6 +37,7 @@ def register(subparsers) -> None:
     be.add_argument("--items", default="banana,cup,book,apple", help="comma-separated items")
     be.add_argument("--all", action="store_true", help="every catalog item")
     be.add_argument("--trials", type=int, default=3, help="seeded runs per item and user")
+    sweep.add_options(be)
     be.set_defaults(handler=_bench)
 
 
@@ -42,7 +48,7 @@ def _split(text: str | None) -> list[str] | None:
 
 
 def _error(msg: str) -> int:
-    print(f"error: {msg}", file=sys.stderr)
+    log.error("%s", msg)
     return 2
 
 
@@ -63,8 +69,8 @@ def _handover(args: argparse.Namespace) -> int:
     from sim.quiet import stdout_to_stderr
     from sim.scene import render_available
     if args.render is not None and not render_available():
-        print("sim: no Vulkan rendering device: --render ignored, no PNGs saved "
-              "(run .ci/install-render.sh)", file=sys.stderr)
+        log.warning("sim: no Vulkan rendering device: --render ignored, no PNGs saved "
+                    "(run .ci/install-render.sh)")
     try:
         with stdout_to_stderr():   # mplib / OMPL print to stdout
             from sim.handover import run_handover
@@ -97,8 +103,12 @@ def _bench(args: argparse.Namespace) -> int:
         return _error(f"unknown item(s): {', '.join(unknown)}" if unknown else "no items")
     from sim.assets import AssetsMissing
     from sim.bench import run
+
+    def map_trials(trial, jobs):  # a worker builds its simulator on its first trial
+        return list(sweep.sweep(partial(sweep.each, trial), jobs, args.jobs, args.backend, warm=None))
+
     try:
-        report = run(items, args.trials, None, verbose=False)
+        report = run(items, args.trials, None, verbose=False, map_trials=map_trials)
     except AssetsMissing as exc:
         return _error(str(exc))
     summary = {k: report[k] for k in ("perception_source", "handovers", "successes", "success_rate",

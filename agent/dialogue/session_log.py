@@ -123,13 +123,19 @@ def summarise(path: Path) -> SessionSummary | None:
         return None
     start = records[0]
     started, scene = start.get("time", 0.0), start.get("scene", ())
-    if isinstance(started, bool) or not isinstance(started, (int, float)) or not math.isfinite(started) \
+    if isinstance(started, bool) or not isinstance(started, (int, float)) \
             or not isinstance(scene, list) or not all(isinstance(n, str) for n in scene):
+        return None
+    try:
+        started = float(started)
+    except OverflowError:  # an integer beyond any float
+        return None
+    if not math.isfinite(started):
         return None
     turns = [t for t in map(TurnRecord.from_json, records) if t is not None]
     rrs = tuple(float(t.rr) for t in turns if t.rr is not None)
     return SessionSummary(
-        id=str(start.get("session", path.stem)), path=path, started=float(started),
+        id=str(start.get("session", path.stem)), path=path, started=started,
         turns=len(turns), requests=len(rrs), mrr=sum(rrs) / len(rrs) if rrs else None,
         scene=tuple(scene), rrs=rrs)
 

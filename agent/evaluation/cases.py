@@ -7,15 +7,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from grounding.catalog import load_catalog
+from grounding.store import InputError, read_text
 
 if TYPE_CHECKING:  # scene_view pulls in OpenCV: only load it when a file has gestures
     from grounding.view import GestureSpec
-
-MAX_FILE_BYTES = 50_000_000
-
-
-class InputError(Exception):
-    """Bad input, with a message meant for the person who wrote the file."""
 
 
 @dataclass(frozen=True)
@@ -33,21 +28,6 @@ class EvalCase:
     seed: int = 0                    # the layout seed: where the objects stand on the table
 
 
-def read_text(path: Path) -> str:
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: no such file")
-    if path.stat().st_size > MAX_FILE_BYTES:
-        raise InputError(f"{path}: larger than {MAX_FILE_BYTES // 1_000_000} MB")
-    data = path.read_bytes()
-    if b"\x00" in data:
-        raise InputError(f"{path}: this is a binary file, not text")
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        raise InputError(f"{path}: not UTF-8 text (byte {error.start})") from None
-
-
 def json_lines(path: Path) -> list[tuple[int, dict]]:
     records = []
     for number, line in enumerate(read_text(path).splitlines(), 1):
@@ -57,6 +37,8 @@ def json_lines(path: Path) -> list[tuple[int, dict]]:
             record = json.loads(line)
         except json.JSONDecodeError as error:
             raise InputError(f"{path}:{number}: not valid JSON ({error.msg})") from None
+        except RecursionError:
+            raise InputError(f"{path}:{number}: nested too deeply to read") from None
         if not isinstance(record, dict):
             raise InputError(f"{path}:{number}: expected a JSON object")
         records.append((number, record))
@@ -85,6 +67,8 @@ def check_scene(scene: tuple[str, ...], where: str) -> None:
 def check_people(users: tuple[str, ...], speaker: str, where: str) -> None:
     if not users:
         raise InputError(f"{where}: 'users' is empty")
+    if len({u.lower() for u in users}) != len(users):  # as chat's --users: who would "her" be?
+        raise InputError(f"{where}: 'users' has a name twice: {', '.join(users)}")
     if speaker not in users:
         raise InputError(f"{where}: speaker {speaker!r} is not one of the users {list(users)}")
 
@@ -116,10 +100,14 @@ def gesture_spec(raw, where: str, scene: tuple[str, ...]) -> GestureSpec:
     if (not isinstance(spot, list) or len(spot) != 2
             or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in spot)):
         raise InputError(f"{where}: 'point_to' must be [x, y], two numbers (metres on the table)")
-    problem = table_error(float(spot[0]), float(spot[1]))
+    try:
+        x, y = float(spot[0]), float(spot[1])
+    except OverflowError:  # an integer beyond any float
+        raise InputError(f"{where}: 'point_to' must be [x, y], two numbers (metres on the table)") from None
+    problem = table_error(x, y)
     if problem:
         raise InputError(f"{where}: 'point_to' {problem}")
-    return GestureSpec(point_to=(float(spot[0]), float(spot[1])), noise_deg=float(noise))
+    return GestureSpec(point_to=(x, y), noise_deg=float(noise))
 
 
 def eval_cases(path: Path) -> list[EvalCase]:
@@ -132,6 +120,8 @@ def eval_cases(path: Path) -> list[EvalCase]:
             raise InputError(f"{where}: missing field(s) {', '.join(missing)}")
         if not isinstance(record["text"], str):
             raise InputError(f"{where}: 'text' must be a string")
+        if record.get("type") is not None and not isinstance(record["type"], str):
+            raise InputError(f"{where}: 'type' must be a string such as \"clear\"")
         scene = _strings(record["scene"], where, "scene")
         expected = _strings(record["expected"], where, "expected")
         check_scene(scene, where)

@@ -5,8 +5,9 @@
 Writes DIR/index.html and DIR/report.md (the same content) and the PNG plots they embed by
 relative path: RR distributions per request type (li2021 Fig. 3, ours vs the MiniLM sentence
 baseline), scenario-specific MRR grouped by category (Fig. 4), slot accuracy (Eq. 5) per type,
-proposals / turns per simulated episode, ranker vs baseline MRR per type, the clarification
-trade-off curve, and a table against the paper's published numbers.
+proposals / turns per simulated episode, ranker vs baseline MRR per type, the confusion
+matrices of the NLU's two classifiers, the clarification trade-off curve, and a table
+against the paper's published numbers.
 
 The lead wires `register(subparsers)` into agent/cli.py; the handler returns the exit code and
 raises agent.evaluation.cases.InputError for missing or bad input files (cli.main prints it, exit 2).
@@ -14,6 +15,7 @@ raises agent.evaluation.cases.InputError for missing or bad input files (cli.mai
 from __future__ import annotations
 
 import html
+import io
 import statistics
 import time
 from collections import defaultdict
@@ -27,9 +29,10 @@ from agent.dialogue.session_log import list_sessions
 from agent.evaluation import requests as evaluate
 from agent.evaluation import simulated_user as simulate
 from agent.evaluation.cases import InputError, eval_cases, json_lines
+from agent.evaluation.classifiers import classifier_confusions
 from agent.evaluation.simulated_user import run_episode
 from grounding.catalog import load_catalog
-from grounding.store import CORPORA_DIR, write_atomic
+from grounding.store import CORPORA_DIR, check_writable, write_atomic
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
 TYPES = ("clear", "vague", "feeling", "unseen")
@@ -147,8 +150,10 @@ def _plt():
 
 def _save(fig, out: Path, name: str) -> str:
     fig.tight_layout()
-    fig.savefig(out / name, dpi=90)
+    png = io.BytesIO()
+    fig.savefig(png, format="png", dpi=90)  # savefig(path) would write through a symlink
     _plt().close(fig)
+    write_atomic(out / name, png.getvalue())
     return name
 
 
@@ -286,6 +291,29 @@ def plot_sessions(rrs: list[float], out: Path) -> str:
     return _save(fig, out, "sessions_rr.png")
 
 
+def plot_confusion(confusion, out: Path) -> str:
+    """A heatmap coloured by the share of each true label, annotated with the counts."""
+    plt = _plt()
+    labels = [label.replace("command:", "cmd:") for label in confusion.labels]
+    matrix = confusion.matrix
+    shares = matrix / np.maximum(matrix.sum(axis=1, keepdims=True), 1)
+    size = 2.5 + 0.42 * len(labels)
+    fig, ax = plt.subplots(figsize=(size + 1, size))
+    image = ax.imshow(shares, cmap="Reds", vmin=0, vmax=1)
+    for (row, column), count in np.ndenumerate(matrix):
+        if count:
+            ax.text(column, row, str(count), ha="center", va="center", fontsize=7,
+                    color="white" if shares[row, column] > 0.6 else "black")
+    ticks = range(len(labels))
+    ax.set_xticks(ticks, labels, rotation=60, ha="right", fontsize=8)
+    ax.set_yticks(ticks, labels, fontsize=8)
+    ax.set_xlabel("predicted")
+    ax.set_ylabel("true")
+    ax.set_title(f"{confusion.name}: accuracy {confusion.accuracy:.3f} (n={confusion.n})", fontsize=10)
+    fig.colorbar(image, ax=ax, fraction=0.04, label="share of the true label")
+    return _save(fig, out, f"confusion_{confusion.name.replace(' ', '_')}.png")
+
+
 def _session_rrs(directory: Path) -> tuple[list[float], int]:
     if not directory.is_dir():
         raise InputError(f"{directory}: no such directory")
@@ -304,9 +332,6 @@ class Learning:
 def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: Path | None = None,
                  sessions: Path | None = None, progress=None) -> Report:
     started = time.perf_counter()
-    for path in corpora:
-        if not Path(path).is_file():
-            raise InputError(f"{path}: no such file")
     loaded = [(Path(p), eval_cases(Path(p))) for p in corpora]   # all errors before any work
     episode_list, episode_results = read_episodes(episodes) if episodes else ([], [])
     session_data = _session_rrs(sessions) if sessions else None
@@ -333,7 +358,7 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
     elif episode_results:
         source = f"results read from {episodes}"
 
-    plot_task = progress.add_task("plotting", total=7) if progress else None
+    plot_task = progress.add_task("plotting", total=9) if progress else None
 
     def tick():
         if progress:
@@ -380,6 +405,16 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
     report.sections.append(Section("Ranker vs MiniLM sentence baseline per type (MRR)",
                                    image=plot_ranker_vs_baseline(rows, out)))
     tick()
+    for confusion in classifier_confusions():
+        report.sections.append(Section(
+            f"Confusion matrix: the {confusion.name} classifier",
+            f"Accuracy {confusion.accuracy:.3f} over the {confusion.n} training sentences, each "
+            f"predicted by {confusion.folds}-fold cross-validation grouped by sentence frame "
+            "(item and target words masked), so no frame is on both sides of a split."
+            + (" 'no' includes a no with new information (understand() tells them apart after the "
+               "classifier)." if "no" in confusion.labels else ""),
+            image=plot_confusion(confusion, out)))
+        tick()
 
     table = learning.trade_off
     report.sections.append(Section(
@@ -421,6 +456,15 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
         "Run", f"Generated {time.strftime('%Y-%m-%d %H:%M:%S')} in "
                f"{time.perf_counter() - started:.1f} s."))
     return report
+
+
+def check_out(out: Path) -> None:
+    """InputError, before any work, unless the report can go into `out`: it writes index.html,
+    report.md and PNG figures there, as regular files."""
+    if out.exists() and not out.is_dir():
+        raise InputError(f"{out}: not a directory")
+    for path in (out / "index.html", out / "report.md", *out.glob("*.png")):
+        check_writable(path)
 
 
 def write_report(report: Report, out: Path) -> tuple[Path, Path]:

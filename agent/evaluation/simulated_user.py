@@ -20,7 +20,8 @@ request without the goal.
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from functools import partial
 from pathlib import Path
 
 from rich.console import Console
@@ -37,6 +38,7 @@ from agent.evaluation.cases import (
     check_scene,
     json_lines,
 )
+from agent.evaluation.sweep import each, sweep
 from grounding.catalog import load_catalog
 from grounding.store import write_atomic
 
@@ -205,19 +207,24 @@ def write_results(results: list[EpisodeResult], path: Path) -> None:
     write_atomic(path, lines.encode("utf-8"))
 
 
-def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: bool = False) -> int:
+def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: bool = False,
+                 jobs: int = 1, backend: str = "loky", as_json: bool = False) -> Summary:
+    """Simulate the file's episodes and print their tables, or with `as_json` one JSON document."""
     episodes = read_episodes(Path(path))  # InputError -> exit 2 in cli
     console = Console(highlight=False)
-    results = []
-    with Progress(console=console, transient=True, disable=quiet) as progress:
-        task = progress.add_task("simulating", total=len(episodes))
-        for episode in episodes:
-            results.append(run_episode(episode, learned))
-            progress.advance(task)
+    with Progress(console=Console(stderr=True), transient=True, disable=quiet) as progress:
+        work = partial(each, partial(run_episode, learned=learned), description="simulating")
+        results = list(sweep(work, episodes, jobs, backend, progress))
     if out is not None:
         write_results(results, Path(out))
 
     summary = summarise(results)
+    failures = [(e, r) for e, r in zip(episodes, results) if not r.success]
+    if as_json:
+        print(json.dumps({"episodes_file": str(path), **asdict(summary), "success_rate": summary.success_rate,
+                          "failures": [{"id": r.id, "reason": r.reason, "proposals": r.proposals}
+                                       for _, r in failures]}))
+        return summary
     table = Table(title=f"handover simulate {path}")
     for column in ("episodes", "success rate", "mean proposals", "mean questions", "MRR"):
         table.add_column(column, justify="right")
@@ -225,7 +232,6 @@ def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: b
                   f"{summary.mean_proposals:.2f}", f"{summary.mean_questions:.2f}",
                   f"{summary.mrr:.3f}")
     console.print(table)
-    failures = [(e, r) for e, r in zip(episodes, results) if not r.success]
     if failures:
         failed = Table(title="failed episodes")
         for column in ("id", "opening", "goal", "target", "why", "proposals"):
@@ -234,4 +240,4 @@ def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: b
             failed.add_row(escape(episode.id), escape(episode.opening), escape(episode.goal),
                            escape(episode.target), escape(result.reason), str(result.proposals))
         console.print(failed)
-    return 0
+    return summary

@@ -30,10 +30,13 @@ the text-only robot: one simulator per set of users, restarted on each dialogue'
 """
 from __future__ import annotations
 
+import json
 import re
 import zlib
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 import yaml
@@ -47,10 +50,11 @@ from agent.evaluation.cases import (
     check_people,
     check_scene,
     gesture_spec,
-    read_text,
 )
+from agent.evaluation.sweep import sweep
 from agent.robots.simulated import SimRobot, SimUnavailable
 from grounding.catalog import load_catalog
+from grounding.store import read_yaml
 from grounding.view import GestureSpec
 
 DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap", "sim"}
@@ -135,10 +139,8 @@ def suite_files(paths: list[Path]) -> list[Path]:
             if not found:
                 raise InputError(f"{path}: no .yaml dialogue files in this directory")
             files.extend(found)
-        elif path.is_file():
+        else:  # read_text says what is wrong with anything but a file
             files.append(path)
-        else:
-            raise InputError(f"{path}: no such file or directory")
     return files
 
 
@@ -266,14 +268,7 @@ def _dialogue(raw, path: Path, index: int, seen: set[str]) -> Dialogue:
 
 
 def load_file(path: Path) -> list[Dialogue]:
-    text = read_text(path)
-    try:
-        data = yaml.load(text, Loader=_Loader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        at = f":{mark.line + 1}" if mark is not None else ""
-        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
-        raise InputError(f"{path}{at}: not valid YAML ({problem})") from None
+    data = read_yaml(path, _Loader)
     if data is None:
         raise InputError(f"{path}: the file has no dialogues")
     if not isinstance(data, list):
@@ -340,7 +335,7 @@ def sim_robot(dialogue: Dialogue, robots: dict):
     return robot
 
 
-def run_dialogue(dialogue: Dialogue, learned: Learned, on_turn=None, robots: dict | None = None) -> Result:
+def run_dialogue(dialogue: Dialogue, learned: Learned, robots: dict | None = None) -> Result:
     """Run one dialogue; a `sim: true` one on a simulator from `robots` (users -> SimRobot),
     or on one of its own."""
     own = {} if robots is None else None
@@ -348,8 +343,7 @@ def run_dialogue(dialogue: Dialogue, learned: Learned, on_turn=None, robots: dic
         robot = sim_robot(dialogue, robots if own is None else own) if dialogue.sim else None
         if dialogue.choice_gap is not None:
             learned = learned.with_choice_gap(dialogue.choice_gap)
-        return _run(dialogue, learned.manager(dialogue.scene, dialogue.users, dialogue.speaker, robot=robot),
-                    on_turn)
+        return _run(dialogue, learned.manager(dialogue.scene, dialogue.users, dialogue.speaker, robot=robot))
     except SimUnavailable as exc:
         return Result(dialogue, passed=False, failed_turn=1, mismatch=str(exc))
     finally:
@@ -357,7 +351,7 @@ def run_dialogue(dialogue: Dialogue, learned: Learned, on_turn=None, robots: dic
             robot.close()
 
 
-def _run(dialogue: Dialogue, manager, on_turn) -> Result:
+def _run(dialogue: Dialogue, manager) -> Result:
     result = Result(dialogue, passed=True)
     for number, scripted in enumerate(dialogue.turns, 1):
         gesture = None
@@ -371,8 +365,6 @@ def _run(dialogue: Dialogue, manager, on_turn) -> Result:
             gesture = view.point(dialogue.speaker, scripted.gesture, rng)
         turn = manager.turn(scripted.user, gesture)
         result.transcript.append(turn)
-        if on_turn is not None:
-            on_turn(number, scripted, turn)
         why = mismatch(scripted.expect, turn, manager.robot.held)
         if why is not None:
             result.passed, result.failed_turn, result.mismatch, result.reply = False, number, why, turn.reply
@@ -380,35 +372,50 @@ def _run(dialogue: Dialogue, manager, on_turn) -> Result:
     return result
 
 
-def run_suites(paths: list[Path], learned: Learned, verbose: bool = False) -> int:
-    console = Console(highlight=False, soft_wrap=True)
+def run_dialogues(dialogues: list[Dialogue], progress=None, *, learned: Learned) -> Iterator[Result]:
+    """The dialogues' results, one by one (sweep's `work`); the `sim: true` ones share one
+    simulator per set of users."""
+    robots: dict = {}
+    try:
+        for dialogue in dialogues:
+            yield run_dialogue(dialogue, learned, robots=robots)
+    finally:
+        for robot in robots.values():
+            robot.close()
+
+
+def run_suites(paths: list[Path], learned: Learned, verbose: bool = False, jobs: int = 1,
+               backend: str = "loky", as_json: bool = False) -> int:
+    """Run the suites, a line per dialogue (or with `as_json` one JSON document at the end);
+    1 if one failed."""
+    console = Console(highlight=False, soft_wrap=True, quiet=as_json)
     dialogues = load_suites(paths or [Path("corpora/dialogues")])  # InputError -> exit 2 in cli
-
-    def show(number: int, scripted: ScriptedTurn, turn: Turn) -> None:
-        console.print(f"    {number}. [bold]user:[/] {escape(scripted.user)}")
-        console.print(f"       agent: {escape(turn.reply)}  [dim]({escape(_describe(turn))}, "
-                      f"{turn.understanding.kind.value})[/]")
-
     passed = failed = known = 0
-    robots: dict = {}  # the `sim: true` dialogues share one simulator per set of users
-    for dialogue in dialogues:
+    records = []
+    for result in sweep(partial(run_dialogues, learned=learned), dialogues, jobs, backend):
+        dialogue = result.dialogue
         if verbose:
             console.print(f"[bold]{escape(dialogue.id)}[/]  scene: {escape(', '.join(dialogue.scene))}")
-        result = run_dialogue(dialogue, learned, show if verbose else None, robots)
+            for number, turn in enumerate(result.transcript, 1):
+                console.print(f"    {number}. [bold]user:[/] {escape(dialogue.turns[number - 1].user)}")
+                console.print(f"       agent: {escape(turn.reply)}  [dim]({escape(_describe(turn))}, "
+                              f"{turn.understanding.kind.value})[/]")
         if dialogue.known_failure and not result.passed:
-            known += 1
+            known, status = known + 1, "xfail"
             console.print(f"[yellow]XFAIL[/] {escape(dialogue.id)}: {escape(dialogue.known_failure)}")
         elif dialogue.known_failure:  # fixed: the marker must go
-            failed += 1
+            failed, status = failed + 1, "xpass"
             console.print(f"[red]XPASS[/] {escape(dialogue.id)} passes; remove its known_failure")
         elif result.passed:
-            passed += 1
+            passed, status = passed + 1, "pass"
             console.print(f"[green]PASS[/] {escape(dialogue.id)}")
         else:
-            failed += 1
+            failed, status = failed + 1, "fail"
             console.print(f"[red]FAIL[/] {escape(result.explain())}")
-    for robot in robots.values():
-        robot.close()
+        records.append({"id": dialogue.id, "status": status, "failed_turn": result.failed_turn,
+                        "mismatch": result.mismatch, "reply": result.reply})
     colour = "green" if not failed else "red"
     console.print(f"[{colour}]{passed} passed, {failed} failed[/]" + (f", {known} known failures" if known else ""))
+    if as_json:
+        print(json.dumps({"passed": passed, "failed": failed, "known_failures": known, "dialogues": records}))
     return 1 if failed else 0

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import sys
+import logging
 from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
@@ -39,6 +39,7 @@ from nlu.references import references as references_of
 FIT_CORPUS = CORPORA_DIR / "dev" / "dev.jsonl"  # unseen.jsonl stays out: it is held out
 FIT_EPISODES = CORPORA_DIR / "episodes" / "dev.jsonl"  # calibrates the choice-question gap
 ATTRIBUTE_CORPUS = CORPORA_DIR / "attributes" / "train.jsonl"  # dev/attributes.jsonl is held out
+log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -107,10 +108,12 @@ def ranker() -> RankerModel:
     model = _read(fingerprint)
     if model is None:
         state = "missing" if not ranker_path().exists() else "out of date or unreadable"
-        print(f"notice: the ranker weights are {state}; fitting them now", file=sys.stderr)
+        log.warning("the ranker weights are %s; fitting them now", state)
         with Progress(transient=True) as progress:
             model = build_ranker(progress)
         _save(model, fingerprint)
+    else:
+        log.info("ranker weights from %s", ranker_path())
     return model
 
 
@@ -140,10 +143,12 @@ def attribute_model() -> attributes.WordModel:
     model = attributes.loads(path.read_bytes()) if path.is_file() else None
     if model is None or model.fingerprint != fingerprint:
         state = "missing" if not path.exists() else "out of date or unreadable"
-        print(f"notice: the attribute word model is {state}; learning it now", file=sys.stderr)
+        log.warning("the attribute word model is %s; learning it now", state)
         with Progress(transient=True) as progress:
             model = build_attributes(ranker().weights, progress)
         write_atomic(path, attributes.dumps(model))
+    else:
+        log.info("attribute word model from %s", path)
     return model
 
 
@@ -177,12 +182,12 @@ def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]
     try:
         record = json.loads(path.read_text())
         if record["fingerprint"] == fingerprint:
+            log.info("dialogue policy from %s", path)
             return Policy(**record["policy"]), tuple(fitting.DialogueTradeOff(*t) for t in record["trade_off"])
     except (OSError, ValueError, KeyError, TypeError):
         pass
     state = "missing" if not path.exists() else "out of date or unreadable"
-    print(f"notice: the choice-question gap is {state}; calibrating it on simulated dialogues",
-          file=sys.stderr)
+    log.warning("the choice-question gap is %s; calibrating it on simulated dialogues", state)
     model = ranker()
     learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy)
     with Progress(transient=True) as progress:
