@@ -34,7 +34,8 @@ def test_installed_copy_runs_from_an_empty_directory(tmp_path):
     empty.mkdir()
     # a fresh HOME, but the models this machine built (building them again takes minutes)
     env = {**os.environ, "PYTHONPATH": str(target), "HOME": str(home), "HANDOVER_CACHE": str(cache_dir())}
-    env.pop("HANDOVER_SESSIONS", None)
+    for variable in ("HANDOVER_SESSIONS", "HANDOVER_DATA", "XDG_DATA_HOME"):  # sessions follow HOME
+        env.pop(variable, None)
     before = _tree_state()
     where = subprocess.run([sys.executable, "-c", "import agent, corpora; print(agent.__file__, corpora.__file__)"],
                            cwd=empty, env=env, capture_output=True, text=True, check=True).stdout

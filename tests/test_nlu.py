@@ -5,6 +5,7 @@ import subprocess
 
 import pytest
 
+from grounding.store import cache_dir
 from nlu import Kind, RequestType, understand
 from nlu import model as nlu_model
 from nlu.corpus import TRAIN_FILES
@@ -116,7 +117,7 @@ def test_crf_round_trip(tmp_path):
 def test_corrupt_model_is_rebuilt_with_a_notice(tmp_path):
     """A truncated model file: the next run says so in one line and rebuilds it."""
     cache = tmp_path / "cache"
-    shutil.copytree(PROJECT / ".cache", cache, ignore=shutil.ignore_patterns("panda*"))
+    shutil.copytree(cache_dir(), cache, ignore=shutil.ignore_patterns("panda*", "speech", "whisper*"))
     model_file = cache / "nlu-model.pkl"
     model_file.write_bytes(model_file.read_bytes()[:1000])
     result = subprocess.run([HANDOVER, "train", "--if-needed"], capture_output=True, text=True,
