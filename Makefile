@@ -3,8 +3,11 @@ PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
+PIP_TOOLS := .cache/pip-tools
+LOCK := $(PIP_TOOLS)/bin/pip-compile --quiet --generate-hashes --allow-unsafe --strip-extras \
+	--no-emit-index-url --no-emit-find-links
 
-.PHONY: chat test setup render-deps browser models voice clean
+.PHONY: chat test setup render-deps browser models voice lock clean
 
 chat: setup
 	$(BIN)/handover chat $(ARGS)
@@ -14,10 +17,11 @@ test: setup browser voice
 
 setup: $(INSTALLED) render-deps models
 
-$(INSTALLED): pyproject.toml
+# Exactly the locked versions, each checked against its hash, then the project itself.
+$(INSTALLED): requirements.lock pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e ".[test]" --config-settings editable_mode=compat
+	$(BIN)/python -m pip install --quiet --require-hashes -r requirements.lock
+	$(BIN)/python -m pip install --quiet --no-deps -e . --config-settings editable_mode=compat
 	@touch $@
 
 # Mesa's Vulkan driver lets SAPIEN render on a CPU; it needs root and apt (Debian bookworm).
@@ -41,14 +45,23 @@ models: $(INSTALLED)
 	@if [ -f sim/assets.py ]; then $(BIN)/python -m sim.assets; fi
 	$(BIN)/handover train --if-needed
 
-# The voice path (chat --voice, transcribe, voice-bench) is an extra, so `make chat` stays lean;
-# `make test` installs it to test it. Debian's espeak-ng, sox, libportaudio2 when run as root.
-voice: $(VENV)/.voice-installed
+# The voice path (chat --voice, transcribe, voice-bench) and the cluster backends (--backend
+# ray|dask) are extras, so `make chat` stays lean; `make test` installs them, with the test tools,
+# from one lock to test them. Debian's espeak-ng, sox, libportaudio2 when run as root.
+voice: $(VENV)/.extras-installed
 	@sh .ci/install-voice.sh
 
-$(VENV)/.voice-installed: pyproject.toml $(INSTALLED)
-	$(BIN)/python -m pip install --quiet -e ".[test,voice]" --config-settings editable_mode=compat
+$(VENV)/.extras-installed: requirements-test.lock $(INSTALLED)
+	$(BIN)/python -m pip install --quiet --require-hashes -r requirements-test.lock
 	@touch $@
+
+# After editing pyproject.toml: the locks again (pip-tools in its own venv). The base lock is cut
+# from the test lock (-c), so `make chat` and `make test` install the same versions.
+lock:
+	@test -x $(PIP_TOOLS)/bin/pip-compile || { $(PYTHON) -m venv $(PIP_TOOLS) && \
+		$(PIP_TOOLS)/bin/pip install --quiet pip-tools==7.6.2; }
+	$(LOCK) --extra test --extra voice --extra cluster -o requirements-test.lock pyproject.toml
+	$(LOCK) -c requirements-test.lock -o requirements.lock pyproject.toml
 
 clean:
 	rm -rf $(VENV)  # built models stay in ~/.cache/handover (HANDOVER_CACHE)

@@ -3,13 +3,14 @@ on joblib workers: `--jobs N` on this machine (loky), or on a cluster (`--backen
 `cluster` extra; RAY_ADDRESS or DASK_SCHEDULER_ADDRESS names it, else a local one is started).
 
 A worker loads its models once (they are lru_cached per process) and is given contiguous chunks;
-the results come back in the cases' order. Workers only read .cache: the parent builds what is
-missing before any worker starts (`warm`), as two processes must never build the same file."""
+the results come back in the cases' order. Workers only read the model cache: the parent builds
+what is missing before any worker starts (`warm`), as two processes must never build one file."""
 from __future__ import annotations
 
 import argparse
 import contextlib
 import importlib
+import logging
 from typing import Callable, Iterable, Iterator, Sequence
 
 from agent.evaluation.cases import InputError
@@ -106,7 +107,7 @@ def _backend(name: str, jobs: int):
                 stack.callback(cluster.shutdown)
             register_ray()
         elif not _has_dask_client(cluster.Client):
-            stack.enter_context(_dask_client(cluster.Client, jobs))
+            stack.enter_context(_dask_client(cluster, jobs))
         stack.enter_context(joblib.parallel_config(backend=name))
         yield
 
@@ -118,8 +119,14 @@ def _has_dask_client(Client) -> bool:
         return False
 
 
-def _dask_client(Client, jobs: int):
+@contextlib.contextmanager
+def _dask_client(cluster, jobs: int):
     import dask
+    logging.getLogger("distributed").setLevel(logging.WARNING)  # not a line per worker and connection
     if dask.config.get("scheduler-address", None):  # DASK_SCHEDULER_ADDRESS: connect, start nothing
-        return Client()
-    return Client(n_workers=jobs, threads_per_worker=1, processes=True, dashboard_address=None)
+        with cluster.Client():
+            yield
+        return
+    with cluster.LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True,
+                              dashboard_address=None) as local, cluster.Client(local):
+        yield
