@@ -11,7 +11,7 @@ Figures (each over N repeated runs; the median run is quoted):
   render         seconds per camera frame (n/a without a Vulkan device)
   memory         peak RSS (ru_maxrss) of this process and of the cold-start children
 
-Targets: warm turn p95 < 25 ms, cold start < 8 s, eval > 200 instructions/s. A missed target is
+Targets: warm turn p50 <= 5 ms and p95 <= 8 ms, cold start <= 3 s, eval >= 500 instructions/s. A missed target is
 said so; with --profile the missed parts are sampled with py-spy and the hot functions printed.
 
 The lead wires `register(subparsers)` into agent/cli.py (handler returns the exit code).
@@ -35,7 +35,8 @@ from grounding.embeddings import forget_sentences
 from grounding.ranking import catalog_evidence
 from grounding.store import CORPORA_DIR
 
-TARGETS = {"warm_turn_p95_ms": 25.0, "cold_start_s": 8.0, "eval_instructions_per_s": 200.0}
+# issue 13's targets on the 2-core machine (at most / at least)
+TARGETS = {"warm_turn_p50_ms": 5.0, "warm_turn_p95_ms": 8.0, "cold_start_s": 3.0, "eval_instructions_per_s": 500.0}
 COLD_ITEMS = "bottle,apple,book,cup,banana"
 COLD_TIMEOUT_S = 120.0
 DEV = CORPORA_DIR / "dev" / "dev.jsonl"
@@ -301,23 +302,23 @@ def run_bench(repeats: int = 3, with_profile: bool = False, progress=None) -> di
         if progress:
             progress.advance(task)
     out["memory"] = peak_memory_mb()
-    measured = {"warm_turn_p95_ms": out["warm_turn"]["p95_ms"],
+    measured = {"warm_turn_p50_ms": out["warm_turn"]["p50_ms"], "warm_turn_p95_ms": out["warm_turn"]["p95_ms"],
                 "cold_start_s": out["cold_start"]["first_reply_s"],
                 "eval_instructions_per_s": out["eval"]["per_s"]}
     verdicts = {}
     for key, target in TARGETS.items():
         value = measured[key]
         higher_better = key.endswith("_per_s")
-        met = value is not None and (value > target if higher_better else value < target)
-        verdicts[key] = {"value": value, "target": (">" if higher_better else "<") + f" {target:g}",
+        met = value is not None and (value >= target if higher_better else value <= target)
+        verdicts[key] = {"value": value, "target": (">=" if higher_better else "<=") + f" {target:g}",
                          "met": met}
     out["targets"] = verdicts
     if with_profile:
-        parts = {"warm_turn_p95_ms": "warm_turn", "cold_start_s": "cold_start",
+        parts = {"warm_turn_p50_ms": "warm_turn", "warm_turn_p95_ms": "warm_turn", "cold_start_s": "cold_start",
                  "eval_instructions_per_s": "eval"}
         out["profiles"] = {}
         for key, verdict in verdicts.items():
-            if not verdict["met"]:
+            if not verdict["met"] and parts[key] not in out["profiles"]:
                 if progress:
                     progress.update(task, description=f"profiling {parts[key]} with py-spy")
                 out["profiles"][parts[key]] = profile(parts[key])
