@@ -20,7 +20,6 @@ from grounding.catalog import load_catalog
 from grounding.description import Reference, Relation
 from grounding.targets import OTHER_PERSON_WORDS, SPEAKER_WORDS, resolve_person
 from nlu.lexicon import NEGATORS, PLACEHOLDERS
-from nlu.parse import parse
 
 MODIFIER_DEPS = {"amod", "compound", "nmod", "advmod", "acomp", "npadvmod", "conj", "nummod",
                  "appos", "oprd", "attr", "dep"}
@@ -204,8 +203,3 @@ def recipient(target: str | None, said: Reference, users: tuple[str, ...], speak
     Furong" is for the speaker)."""
     landmarks = {resolve_person(r.landmark[-1], users, speaker) for r in said.relations if r.person}
     return None if target in landmarks else target
-
-
-@lru_cache(maxsize=512)
-def reference(text: str, users: tuple[str, ...] = ()) -> Reference:
-    return references(parse(text), users)

@@ -11,11 +11,17 @@ from agent.dialogue.world_view import layout_view
 from grounding import attributes
 from grounding.catalog import load_catalog
 from grounding.perception import DetectedObject
-from nlu.references import recipient, reference
+from nlu import understand
+from nlu.references import recipient
 
 PROJECT = Path(__file__).resolve().parent.parent
 USERS = ("host", "Furong")
 FRUIT_TABLE = ("apple", "banana", "orange", "frisbee", "book", "cup")
+
+
+def reference(text: str, users: tuple[str, ...]):
+    """What the utterance describes, as understand() reads it off its one parse."""
+    return understand(text, users, users[0]).reference
 
 
 @pytest.fixture(scope="module")

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 from grounding.catalog import load_catalog
 from grounding.store import InputError, read_text
 
-if TYPE_CHECKING:  # scene_view pulls in OpenCV: only load it when a file has gestures
+if TYPE_CHECKING:  # grounding.view pulls in OpenCV: only load it when a file has gestures
     from grounding.view import GestureSpec
 
 
