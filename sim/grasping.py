@@ -10,10 +10,16 @@ import numpy as np
 import sapien
 
 from grounding.perception import DetectedObject
-from sim.layout import User
+from sim.layout import User, upright
 from sim.scene import PALM_RIM, PALM_RIM_T, PALM_SIZE
 
 PUT_DOWN_GAP = 0.006             # a put-down object is released this far above the table
+OPEN_MARGIN = 0.01               # each finger opens this much wider than the object's half width
+CLEAR_ENOUGH = 0.012             # a grasp whose hand stays this far from every neighbour is free
+# the hand's parts around the TCP (TCP frame: z = approach, y = closing axis), as boxes
+# (lo, hi); the fingers' y starts at their opening (panda_v2.urdf: tip, mount, hand)
+_FINGER = (np.array([-0.011, 0.0, -0.045]), np.array([0.011, 0.026, 0.009]))
+_HAND = (np.array([-0.03, -0.105, -0.11]), np.array([0.03, 0.105, -0.045]))
 
 
 @dataclass(frozen=True)
@@ -43,12 +49,44 @@ def _tcp_rotation(kind: str, direction: float, roll: int = 1) -> np.ndarray:
 
 def choose_grasp_kind(extents: tuple[float, float, float]) -> str:
     """Kulecki 3.7: top grasp unless the box's height is clearly its largest dimension."""
-    l, w, h = extents
-    return "side" if (h > 1.15 * max(l, w) and h > 0.07) else "top"
+    return "side" if upright(extents) else "top"
 
 
-def grasp_candidates(det: DetectedObject, table_z: float = 0.0) -> list[Grasp]:
-    """Grasps for a perceived box, best first (rule choice first, the other kind after)."""
+def finger_opening(width: float) -> float:
+    """How far each finger opens for an object this wide: just clear of it, so the fingers fit
+    between close neighbours."""
+    return min(0.04, width / 2 + OPEN_MARGIN)
+
+
+def _grid(lo: np.ndarray, hi: np.ndarray, n: int = 3) -> np.ndarray:
+    axes = [np.linspace(a, b, n) for a, b in zip(lo, hi)]
+    return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
+
+
+def clearance(grasp: Grasp, others: list[DetectedObject]) -> float:
+    """The smallest gap between the open hand at this grasp and a neighbour's perceived box."""
+    if not others:
+        return float("inf")
+    q = np.array([0.0, finger_opening(grasp.width), 0.0])
+    lo, hi = _FINGER
+    mirror = np.array([1.0, -1.0, 1.0])   # the other finger
+    pts = [_grid(lo + q, hi + q), _grid(mirror * (hi + q), mirror * (lo + q)), _grid(*_HAND)]
+    m = grasp.pose.to_transformation_matrix()
+    world = np.vstack(pts) @ m[:3, :3].T + m[:3, 3]
+    best = float("inf")
+    for det in others:
+        c, s = math.cos(det.yaw), math.sin(det.yaw)
+        rel = world - np.array(det.centroid)
+        local = np.stack([rel[:, 0] * c + rel[:, 1] * s, -rel[:, 0] * s + rel[:, 1] * c, rel[:, 2]], 1)
+        out = np.maximum(np.abs(local) - np.array(det.extents) / 2, 0.0)
+        best = min(best, float(np.sqrt((out ** 2).sum(axis=1)).min()))
+    return best
+
+
+def grasp_candidates(det: DetectedObject, others: list[DetectedObject] = ()) -> list[Grasp]:
+    """Grasps for a perceived box, best first: the rule's kind first, the other kind after; in
+    each, the grasps that keep the hand clear of every neighbour (`others`) before those that do
+    not, these by how close they come."""
     l, w, h = det.extents
     cx, cy, cz = det.centroid
     bottom = cz - h / 2
@@ -96,7 +134,10 @@ def grasp_candidates(det: DetectedObject, table_z: float = 0.0) -> list[Grasp]:
                     a = np.array([math.cos(d), math.sin(d), 0.0])
                     out.append(Grasp("side", sapien.Pose([cx, cy, bottom + z], _rot_to_quat(rot)),
                                      a, max(l, w), z))
-    return out
+    gaps = [clearance(g, list(others)) for g in out]
+    order = sorted(range(len(out)), key=lambda i: (out[i].kind != kinds[0], gaps[i] < CLEAR_ENOUGH,
+                                                   -gaps[i] if gaps[i] < CLEAR_ENOUGH else 0.0))
+    return [out[i] for i in order]
 
 
 def palm_placements(grasp: Grasp, user: User, extents, tcp: sapien.Pose,

@@ -22,6 +22,22 @@ from sim.scene import TIMESTEP, TableScene
 from sim.skills import HandoverFailed, PandaSkills
 
 SUCCESS_RADIUS = 0.08            # object within this of the palm's surface
+ATTEMPTS = 3                     # a failed handover is tried again while the object is on the table
+# what went wrong, by what the failure's message says (anything else is planning)
+FAILURES = (("perception", ("perception did not find", "is not on the table")),
+            ("no reachable grasp", ("unreachable: no grasp",)),
+            ("slipped", ("slip during", "grasp missed")),
+            ("dropped", ("object fell",)),
+            ("off the palm", ("released",)))
+KINDS = tuple(kind for kind, _ in FAILURES) + ("planning",)
+
+
+def failure_kind(reason: str) -> str:
+    """The category of a failure: perception, no reachable grasp, planning, slipped, dropped or
+    off the palm ("" for no failure)."""
+    if not reason:
+        return ""
+    return next((kind for kind, says in FAILURES if any(s in reason for s in says)), "planning")
 
 
 class UnknownName(KeyError):
@@ -43,11 +59,19 @@ class HandoverResult:
     reason: str = ""
     grasp: str = ""                       # "top" | "side" | ""
     snapshots: tuple[str, ...] = field(default_factory=tuple)
+    attempts: int = 1
+
+    @property
+    def failure(self) -> str:
+        return failure_kind(self.reason)
 
     def as_dict(self) -> dict:
+        """`reason` is the failure's category (None on success), `detail` what happened."""
         return {"item": self.item, "to": self.to, "success": self.success,
-                "distance_m": round(self.distance_m, 4), "sim_s": round(self.sim_s, 3),
-                "wall_s": round(self.wall_s, 3), "perception": self.perception}
+                "reason": self.failure or None, "detail": self.reason,
+                "attempts": self.attempts, "distance_m": round(self.distance_m, 4),
+                "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
+                "perception": self.perception}
 
 
 class HandoverSimulator:
@@ -90,20 +114,14 @@ class HandoverSimulator:
             raise UnknownName(f"unknown item: {item!r}")
         if to not in self.users:
             raise UnknownName(f"unknown user: {to!r} (users: {', '.join(self.users)})")
-        self.skills.begin()
         snaps: list[str] = []
         if render_dir is not None and self.table.camera is not None:
             snaps.append(str(self.table.camera.save_png(Path(render_dir) / f"before_{item.replace(' ', '_')}_to_{to}.png")))
-        reason, grasp_kind = "", ""
-        try:
-            held = self.skills.pick_up(item)
-            grasp_kind = held.grasp.kind
-            self.skills.place(held, self.skills.palm_candidates(held, to), f"{to}'s palm")
-        except HandoverFailed as exc:
-            reason = str(exc)
-            self.skills.recover()
-        # let things come to rest, bounded
-        self.table.step(120)
+        for attempt in range(ATTEMPTS):
+            reason, grasp_kind = self._attempt(item, to, attempt)
+            # another grasp and another plan, while the object still lies on the table
+            if not reason or not self._retry(reason, item):
+                break
         distance = self.table.distance_to_palm(item, to) if item in self.table.item_names else float("inf")
         obj = self.table.object_pose(item) if item in self.table.item_names else None
         if not reason:
@@ -118,7 +136,34 @@ class HandoverSimulator:
                               distance_m=float(distance) if math.isfinite(distance) else -1.0,
                               sim_s=(self.table.steps - steps0) * TIMESTEP,
                               wall_s=time.perf_counter() - t0, perception=self.perception,
-                              reason=reason, grasp=grasp_kind, snapshots=tuple(snaps))
+                              reason=reason, grasp=grasp_kind, snapshots=tuple(snaps),
+                              attempts=attempt + 1)
+
+    def _attempt(self, item: str, to: str, attempt: int) -> tuple[str, str]:
+        """One try at the whole handover: (why it failed or "", the grasp's kind)."""
+        self.skills.begin(attempt)
+        try:
+            held = self.skills.pick_up(item, skip=attempt)
+        except HandoverFailed as exc:
+            self.skills.recover()
+            self.table.step(60)
+            return str(exc), ""
+        try:
+            self.skills.place(held, self.skills.palm_candidates(held, to), f"{to}'s palm")
+        except HandoverFailed as exc:
+            self.skills.recover()
+            self.table.step(120)
+            return str(exc), held.grasp.kind
+        self.table.step(120)   # let it come to rest
+        return "", held.grasp.kind
+
+    def _retry(self, reason: str, item: str) -> bool:
+        """Worth another try: the object is not in a person's hand or on the floor, it is back
+        on the table at rest."""
+        if failure_kind(reason) in ("perception", "dropped", "off the palm"):
+            return False
+        pose = self.table.object_pose(item)
+        return -0.01 < pose.p[2] < 0.15 and abs(pose.p[0]) < 1.0
 
 
 def run_handover(item: str, to: str, scene_items: list[str] | None = None,

@@ -14,7 +14,8 @@ import numpy as np
 import sapien
 
 from grounding.perception import DetectedObject
-from sim.grasping import Grasp, grasp_candidates, palm_placements, table_placements
+from sim.grasping import (Grasp, finger_opening, grasp_candidates, palm_placements,
+                          table_placements)
 from sim.perceive import perceive
 from sim.scene import HOME_QPOS, TIMESTEP, TableScene
 
@@ -22,9 +23,15 @@ FINGER_OPEN = 0.04
 STEP_BUDGET = 9000               # per handover (36 s of simulated time)
 PRE_GRASP = 0.10                 # approach distance
 LIFT = 0.10
-VEL_LIMIT, ACC_LIMIT = 1.6, 2.5  # rad/s, rad/s^2 for time parameterisation
+VEL_LIMIT, ACC_LIMIT = 2.1, 7.0  # rad/s, rad/s^2 for time parameterisation
 HELD_PAD = 0.008                 # planner padding around a carried object
 HELD_TOUCH_LINKS = ("panda_hand", "panda_leftfinger", "panda_rightfinger", "panda_hand_tcp")
+DIRECT_STEP = 0.04               # rad: the straight path is checked for collisions this finely
+DIRECT_TRIES = 3                 # goal configurations tried straight before RRT
+NEAR = 0.6                       # rad: a straight motion's joints move at most this far
+VIA_RISE = 0.15                  # a detour lifts the hand this far above where it is
+ASIDE_NEAR = 0.15                # a neighbour this close may be moved aside to free a grasp
+ASIDE_GAP = 0.03                 # ... to a spot with this much free room around it
 
 
 class HandoverFailed(Exception):
@@ -128,33 +135,118 @@ class PandaSkills:
                 break
         self._spend(k + 1)
 
-    def move_to_pose(self, pose: sapien.Pose, screw: bool = False, planning_time: float = 1.0) -> None:
-        """Move the TCP to a world pose (straight screw motion or collision-free RRT)."""
+    def move_to_pose(self, pose: sapien.Pose, screw: bool = False, planning_time: float = 1.0,
+                     goals: list[np.ndarray] | None = None) -> None:
+        """Move the TCP to a world pose (straight screw motion, or a collision-free path to one
+        of `goals`, the configurations there if known)."""
         qpos = self.table.qpos()
         if screw:
             plan = self.planner.plan_screw(_mp(pose), qpos, time_step=TIMESTEP)
-            if plan["status"] != "Success":   # fall back to a (short) collision-free RRT path
-                plan = self.planner.plan_pose(_mp(pose), qpos, time_step=TIMESTEP,
-                                              planning_time=planning_time)
+            # a joint limit or a graze on the way: straight in joint space instead, never an
+            # RRT detour (the target, or an object in the hand, is not in the planner's world)
             if plan["status"] != "Success":
-                raise HandoverFailed(f"planning failed: straight motion ({plan['status']})")
+                plan = self._near(pose, qpos)
+            if plan is None:
+                raise HandoverFailed("planning failed: straight motion (screw plan failed)")
         else:
-            plan = self.planner.plan_pose(_mp(pose), qpos, time_step=TIMESTEP,
-                                          planning_time=planning_time)
-            if plan["status"] != "Success":
-                status = plan["status"]
-                kind = "unreachable" if status.startswith("IK") else "planning failed"
-                raise HandoverFailed(f"{kind}: {status}")
+            if goals is None:
+                status, goals = self.planner.IK(_mp(pose), qpos, n_init_qpos=12)
+                if status != "Success":
+                    raise HandoverFailed(f"unreachable: {status}")
+            plan = self._plan(goals, qpos, planning_time)
         if len(plan["position"]):
             self._follow(plan)
 
     def move_to_qpos(self, qpos: np.ndarray, planning_time: float = 1.0) -> None:
-        plan = self.planner.plan_qpos([np.asarray(qpos, dtype=float)], self.table.qpos(),
-                                      time_step=TIMESTEP, planning_time=planning_time)
-        if plan["status"] != "Success":
-            raise HandoverFailed(f"planning failed: {plan['status']}")
+        now = self.table.qpos()
+        goal = now.copy()
+        goal[:7] = np.asarray(qpos, dtype=float)[:7]
+        plan = self._plan([goal], now, planning_time)
         if len(plan["position"]):
             self._follow(plan)
+
+    def _plan(self, goals: list[np.ndarray], qpos: np.ndarray, planning_time: float) -> dict:
+        """A path to the nearest goal configuration: straight in joint space when that is free,
+        else straight through a configuration with the hand higher up over the goal (a few ms
+        each), else RRT (OMPL; a third of a second or more in a full scene)."""
+        nearest = sorted(goals, key=lambda g: np.abs(g[:7] - qpos[:7]).max())[:DIRECT_TRIES]
+        for goal in nearest:
+            if self._free_line(qpos, goal):
+                return self._timed([qpos, goal])
+        for goal in nearest:
+            via = self._above(goal, max(float(self.table.tcp_pose().p[2]), 0.0) + VIA_RISE)
+            if via is None:
+                continue
+            if self._free_line(qpos, via) and self._free_line(via, goal):
+                return self._timed([qpos, via, goal])
+        plan = self.planner.plan_qpos(goals, qpos, time_step=TIMESTEP, planning_time=planning_time)
+        if plan["status"] != "Success":
+            raise HandoverFailed(f"planning failed: {plan['status']}")
+        return plan
+
+    def _near(self, pose: sapien.Pose, qpos: np.ndarray) -> dict | None:
+        """A straight joint-space path to a configuration at the pose close to this one."""
+        status, goals = self.planner.IK(_mp(pose), qpos, n_init_qpos=12)
+        if status != "Success":
+            return None
+        for goal in sorted(goals, key=lambda g: np.abs(g[:7] - qpos[:7]).max())[:DIRECT_TRIES]:
+            if np.abs(goal[:7] - qpos[:7]).max() < NEAR and self._free_line(qpos, goal):
+                return self._timed([qpos, goal])
+        return None
+
+    def _above(self, goal: np.ndarray, z: float) -> np.ndarray | None:
+        """A configuration near goal with the hand, as oriented there, at height z above it."""
+        model = self.planner.pinocchio_model
+        full = np.asarray(goal, dtype=float).copy()
+        model.compute_forward_kinematics(full)
+        pose = model.get_link_pose(self.planner.move_group_link_id)
+        p = np.asarray(pose.p, dtype=float).copy()
+        p[2] = max(p[2], z)
+        status, found = self.planner.IK(mplib.Pose(p=p, q=pose.q), full, n_init_qpos=1)
+        if status != "Success":
+            return None
+        via = np.asarray(found[0], dtype=float).copy()
+        via[7:] = full[7:]
+        return via
+
+    def _free_line(self, qpos: np.ndarray, goal: np.ndarray) -> bool:
+        """The straight joint-space path from qpos to goal is collision-free (checked every
+        DIRECT_STEP)."""
+        start, end = np.asarray(qpos[:7], dtype=float), np.asarray(goal[:7], dtype=float)
+        n = max(2, int(np.ceil(np.abs(end - start).max() / DIRECT_STEP)) + 1)
+        state = np.asarray(qpos, dtype=float).copy()
+        check = self.planner.planning_world.check_collision
+        for t in np.linspace(0.0, 1.0, n)[1:]:
+            state[:7] = start + t * (end - start)
+            if self.planner.check_for_collision(check, state):
+                return False
+        return True
+
+    @staticmethod
+    def _timed(corners: list[np.ndarray]) -> dict:
+        """Time the straight joint-space path through these configurations: each stretch on a
+        trapezoidal velocity profile within the joint limits, sampled every TIMESTEP."""
+        corners = [np.asarray(c[:7], dtype=float) for c in corners]
+        pos, vel = [], []
+        for a, b in zip(corners[:-1], corners[1:]):
+            span = float(np.abs(b - a).max())
+            if span < 1e-6:
+                continue
+            v, acc = VEL_LIMIT / span, ACC_LIMIT / span     # in path fraction per second
+            ramp = min(v / acc, math.sqrt(1.0 / acc))
+            top = acc * ramp
+            total = 2 * ramp + max(0.0, (1.0 - acc * ramp * ramp) / top)
+            t = np.arange(1, int(np.ceil(total / TIMESTEP)) + 1) * TIMESTEP
+            t = np.minimum(t, total)
+            s = np.where(t < ramp, 0.5 * acc * t ** 2,
+                         np.where(t > total - ramp, 1.0 - 0.5 * acc * (total - t) ** 2,
+                                  0.5 * acc * ramp ** 2 + top * (t - ramp)))
+            ds = np.where(t < ramp, acc * t, np.where(t > total - ramp, acc * (total - t), top))
+            pos.append(a + s[:, None] * (b - a))
+            vel.append(ds[:, None] * (b - a))
+        if not pos:
+            return {"status": "Success", "position": np.zeros((0, 7)), "velocity": np.zeros((0, 7))}
+        return {"status": "Success", "position": np.vstack(pos), "velocity": np.vstack(vel)}
 
     def set_gripper(self, width_each: float, steps: int = 90) -> float:
         """Drive both fingers to width_each (0..0.04 m); returns the final finger opening."""
@@ -202,9 +294,17 @@ class PandaSkills:
         return True
 
     # ---- pick up and place ----------------------------------------------------------
-    def _ik_ok(self, pose: sapien.Pose) -> bool:
-        status, _ = self.planner.IK(_mp(pose), self.table.qpos(), n_init_qpos=12)
-        return status == "Success"
+    def _ik(self, pose: sapien.Pose, fingers: float | None = None) -> list[np.ndarray] | None:
+        """Collision-free arm configurations at the pose (the fingers opened to `fingers` each,
+        else as they are), or None."""
+        qpos = self.table.qpos()
+        if fingers is not None:
+            qpos[7:9] = fingers
+        status, goals = self.planner.IK(_mp(pose), qpos, n_init_qpos=12)
+        return goals if status == "Success" else None
+
+    def _ik_ok(self, pose: sapien.Pose, fingers: float | None = None) -> bool:
+        return self._ik(pose, fingers) is not None
 
     def _relative(self, name: str) -> sapien.Pose:
         return self.table.tcp_pose().inv() * self.table.object_pose(name)
@@ -217,42 +317,86 @@ class PandaSkills:
         if drift > 0.03:
             raise HandoverFailed(f"slip during {stage} ({drift * 100:.1f} cm)")
 
-    def _pick(self, det: DetectedObject, skip: int = 0) -> Grasp:
-        """Move the open hand into the first reachable grasp (after `skip` feasible ones)."""
-        tried = []
-        for grasp in grasp_candidates(det):
-            pre = sapien.Pose(grasp.pose.p - grasp.approach * PRE_GRASP
-                              + (0, 0, 0.03 if grasp.kind == "side" else 0.0), grasp.pose.q)
+    def _pick(self, det: DetectedObject, others: list[DetectedObject], skip: int = 0) -> Grasp:
+        """Move the open hand into the first reachable grasp after `skip` reachable ones (those
+        skipped come last, so a retry changes the grasp when there is another)."""
+        tried: list[str] = []
+        skipped: list[tuple[Grasp, list[np.ndarray]]] = []
+        for grasp in grasp_candidates(det, others):
+            opening = finger_opening(grasp.width)
             self._target_obstacle(None)
-            if not self._ik_ok(grasp.pose):
+            if not self._ik_ok(grasp.pose, opening):
                 tried.append(f"{grasp.kind}: no IK")
                 continue
             self._target_obstacle(det)     # the path to the pre-grasp must not sweep the target
-            if not self._ik_ok(pre):
+            pre = self._ik(self._pre_grasp(grasp), opening)
+            if pre is None:
                 tried.append(f"{grasp.kind}: no IK")
                 continue
-            if skip > 0:
-                skip -= 1
+            pre = self._straight_in(grasp, pre, opening)
+            if pre is None:
+                tried.append(f"{grasp.kind}: no straight approach")
                 continue
-            try:
-                self.open_gripper()
-                self.move_to_pose(pre)
-                self._target_obstacle(None)
-                self.move_to_pose(grasp.pose, screw=True)
-                off = np.linalg.norm(self.table.tcp_pose().p - grasp.pose.p)
-                if off > 0.015:   # stopped on the object or a neighbour
-                    raise HandoverFailed(f"approach blocked ({off * 100:.1f} cm short)")
-            except HandoverFailed as exc:
-                tried.append(f"{grasp.kind}: {exc}")
-                self._target_obstacle(None)
-                self._back_off()
+            if len(skipped) < skip:
+                skipped.append((grasp, pre))
                 continue
-            self._target_obstacle(None)
-            return grasp
+            if self._enter(grasp, pre, det, tried):
+                return grasp
+        for grasp, pre in skipped:
+            if self._enter(grasp, pre, det, tried):
+                return grasp
         self._target_obstacle(None)
         if tried and all("no IK" in t for t in tried):
             raise HandoverFailed(f"unreachable: no grasp pose for {det.name} is reachable")
         raise HandoverFailed("planning failed: " + "; ".join(tried[-2:]))
+
+    def _straight_in(self, grasp: Grasp, pre: list[np.ndarray], fingers: float) -> list[np.ndarray] | None:
+        """A pre-grasp configuration (as a list) from which the hand can move straight into the
+        grasp and then lift (with a margin), the target hidden from the planner as it is then."""
+        self._target_obstacle(None)
+        # the nearest to home first: IK's random restarts also find arms reaching round
+        for goal in sorted(pre, key=lambda g: np.abs(g[:7] - HOME_QPOS[:7]).max())[:DIRECT_TRIES]:
+            start = np.asarray(goal, dtype=float).copy()
+            start[7:9] = fingers
+            into = self.planner.plan_screw(_mp(grasp.pose), start, time_step=TIMESTEP)
+            if into["status"] != "Success":
+                continue
+            # and from there straight up with the object (near a joint limit it cannot)
+            there = start.copy()
+            there[:7] = into["position"][-1]
+            there[7:9] = grasp.width / 2   # closed on the object
+            up = sapien.Pose(grasp.pose.p + [0, 0, LIFT + 0.02], grasp.pose.q)
+            if self.planner.plan_screw(_mp(up), there, time_step=TIMESTEP)["status"] == "Success":
+                return [goal]
+        return None
+
+    @staticmethod
+    def _pre_grasp(grasp: Grasp) -> sapien.Pose:
+        return sapien.Pose(grasp.pose.p - grasp.approach * PRE_GRASP
+                           + (0, 0, 0.03 if grasp.kind == "side" else 0.0), grasp.pose.q)
+
+    def _enter(self, grasp: Grasp, pre: list[np.ndarray], det: DetectedObject,
+               tried: list[str]) -> bool:
+        """Open the fingers, go to the pre-grasp (one of the configurations `pre`) and straight
+        in; False (and back off) if blocked."""
+        try:
+            self.set_gripper(finger_opening(grasp.width), steps=60)
+            self._target_obstacle(det)
+            self.move_to_pose(self._pre_grasp(grasp), goals=pre)
+            self._target_obstacle(None)
+            self.move_to_pose(grasp.pose, screw=True)
+            off = np.linalg.norm(self.table.tcp_pose().p - grasp.pose.p)
+            if off > 0.015:   # stopped on the object or a neighbour
+                raise HandoverFailed(f"approach blocked ({off * 100:.1f} cm short)")
+        except HandoverFailed as exc:
+            if "step budget" in str(exc):
+                raise
+            tried.append(f"{grasp.kind}: {exc}")
+            self._target_obstacle(None)
+            self._back_off()
+            return False
+        self._target_obstacle(None)
+        return True
 
     def _back_off(self) -> None:
         """After a failed approach: rise a little and go home (best effort)."""
@@ -266,13 +410,16 @@ class PandaSkills:
         except HandoverFailed:
             pass
 
-    def begin(self) -> None:
-        """Before each handover or direct command: a fresh step budget, a seeded planner."""
-        mplib.set_global_seed(int(self.table.seed) * 1009 + 17)
+    def begin(self, attempt: int = 0) -> None:
+        """Before each handover (each try of one) or direct command: a fresh step budget, a
+        planner seeded by the layout and the try."""
+        mplib.set_global_seed(int(self.table.seed) * 1009 + 17 + 7919 * attempt)
         self._budget_left = STEP_BUDGET
 
-    def pick_up(self, item: str) -> Held:
-        """Perceive, grasp `item` (one retry with the next grasp) and lift it; raises HandoverFailed."""
+    def pick_up(self, item: str, skip: int = 0, clear_way: bool = True) -> Held:
+        """Perceive, grasp `item` (after `skip` feasible grasps; one retry with the next grasp;
+        if no grasp is free and `clear_way`, after moving the nearest neighbour aside) and lift
+        it; raises HandoverFailed."""
         if item not in self.table.item_names:
             raise HandoverFailed(f"{item} is not on the table")
         dets = self.perceive()
@@ -281,7 +428,19 @@ class PandaSkills:
             raise HandoverFailed(f"perception did not find the {item}")
         for attempt in range(2):
             self._sync_planning_world(dets, exclude=item)
-            grasp = self._pick(target, skip=attempt)
+            try:
+                grasp = self._pick(target, [d for d in dets if d.name != item], skip=skip + attempt)
+            except HandoverFailed as exc:
+                if not clear_way or "step budget" in str(exc):
+                    raise
+                clear_way = False
+                self._move_aside(target, dets, exc)
+                dets = self.perceive()
+                target = next((d for d in dets if d.name == item), None)
+                if target is None:
+                    raise HandoverFailed(f"perception did not find the {item}") from exc
+                self._sync_planning_world(dets, exclude=item)
+                grasp = self._pick(target, [d for d in dets if d.name != item], skip=skip + attempt)
             opening = self.close_gripper()
             if opening >= 0.25 * grasp.width:
                 break
@@ -297,10 +456,52 @@ class PandaSkills:
                 raise HandoverFailed(missed)
         grip_rel = self._relative(item)
         lift = self.table.tcp_pose()
-        self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
+        try:
+            self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT], lift.q), screw=True)
+        except HandoverFailed:   # half as high is enough to carry it away
+            self.move_to_pose(sapien.Pose(lift.p + [0, 0, LIFT / 2], lift.q), screw=True)
         self._check_held(item, grip_rel, "lift")
         obj_pose = sapien.Pose(target.centroid, [math.cos(target.yaw / 2), 0, 0, math.sin(target.yaw / 2)])
         return Held(item, grasp, grip_rel, lift.inv() * obj_pose, target.extents, obj_pose)
+
+    def _move_aside(self, target: DetectedObject, dets: list[DetectedObject],
+                    why: HandoverFailed) -> None:
+        """No grasp on the target is free: put its nearest neighbour down on a free spot of the
+        table (raises `why` when there is no neighbour close enough or no spot for it)."""
+        others = [d for d in dets if d.name != target.name]
+        if not others:
+            raise why
+        blocker = min(others, key=lambda d: math.dist(d.centroid[:2], target.centroid[:2]))
+        if math.dist(blocker.centroid[:2], target.centroid[:2]) > ASIDE_NEAR:
+            raise why
+        spot = self._free_spot(blocker, target, others)
+        if spot is None:
+            raise why
+        held = self.pick_up(blocker.name, clear_way=False)
+        self.place(held, self.table_candidates(held, spot), "a free spot on the table")
+        self.table.step(30)
+
+    def _free_spot(self, obj: DetectedObject, target: DetectedObject,
+                   others: list[DetectedObject]) -> tuple[float, float] | None:
+        """The free spot within the rows' reach nearest to obj, as far from every other perceived
+        box as a grasp there needs (its footprint's and theirs' half diagonals + 3 cm), and away
+        from the target and the palms."""
+        r, a = np.meshgrid(np.arange(0.32, 0.72, 0.02), np.radians(np.arange(-70.0, 70.1, 2.5)))
+        spots = np.stack([(r * np.cos(a)).ravel(), (r * np.sin(a)).ravel()], axis=1)
+        size = math.hypot(*obj.extents[:2]) / 2 + ASIDE_GAP
+        ok = np.ones(len(spots), dtype=bool)
+        for det in others + [target]:
+            if det.name != obj.name:
+                keep = size + math.hypot(*det.extents[:2]) / 2
+                keep += PRE_GRASP if det.name == target.name else 0.0   # the hand goes there next
+                ok &= np.linalg.norm(spots - np.array(det.centroid[:2]), axis=1) > keep
+        for user in self.table.users:
+            ok &= np.linalg.norm(spots - np.array(user.palm[:2]), axis=1) > 0.15 + size
+        if not ok.any():
+            return None
+        spots = spots[ok]
+        best = spots[np.argmin(np.linalg.norm(spots - np.array(obj.centroid[:2]), axis=1))]
+        return float(best[0]), float(best[1])
 
     def place(self, held: Held, candidates: list[tuple[sapien.Pose, np.ndarray]], where: str) -> None:
         """Carry the held object to the first reachable (TCP pose, approach) candidate, release it,
@@ -362,7 +563,10 @@ class PandaSkills:
                 self.move_to_pose(sapien.Pose(tcp.p + [0, 0, 0.08], tcp.q), screw=True)
             except HandoverFailed:
                 pass
-        self.go_home()
+        try:
+            self.go_home()
+        except HandoverFailed:   # delivered all the same; the next motion starts from here
+            pass
 
     def recover(self) -> None:
         """After a failure: let go of anything attached, open, rise and go home (best effort)."""

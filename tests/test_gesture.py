@@ -72,6 +72,20 @@ def test_pointing_without_noise_picks_each_object_of_a_layout():
             assert evidence.items[int(np.argmax(evidence.probabilities))] == obj.name
 
 
+def test_pointing_works_on_a_whole_scenario():
+    """A scenario's 23 items in rows: every one laid out, every one picked by exact pointing."""
+    from grounding.catalog import load_catalog
+
+    scene = load_catalog().scene_of(("kitchen", "sports", "food"))
+    view = layout_view(scene, USERS)
+    assert len(view.objects) == 23
+    rng = np.random.default_rng(0)
+    for speaker in USERS:
+        for obj in view.objects:
+            evidence = pointed(view.point(speaker, GestureSpec(point_at=obj.name), rng), view.objects)
+            assert evidence.items[int(np.argmax(evidence.probabilities))] == obj.name
+
+
 def test_a_spot_on_the_table_is_where_the_ray_lands():
     view = layout_view(SCENE, USERS)
     ray = view.point("Furong", GestureSpec(point_to=(0.4, -0.1)), np.random.default_rng(0))

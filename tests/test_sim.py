@@ -4,6 +4,7 @@ import math
 import os
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -19,10 +20,12 @@ try:
 except AssetsMissing as exc:  # pragma: no cover - set-up problem, not a test failure
     pytest.skip(f"{exc}", allow_module_level=True)
 
-from grounding.perception import compare  # noqa: E402
-from sim.grasping import choose_grasp_kind  # noqa: E402
-from sim.handover import HandoverSimulator, UnknownName, run_handover  # noqa: E402
-from sim.layout import SECTOR_R  # noqa: E402
+from grounding.catalog import load_catalog  # noqa: E402
+from grounding.perception import DetectedObject, compare  # noqa: E402
+from sim.bench import full_scene, wilson  # noqa: E402
+from sim.grasping import CLEAR_ENOUGH, choose_grasp_kind, clearance, grasp_candidates  # noqa: E402
+from sim.handover import HandoverSimulator, UnknownName, failure_kind, run_handover  # noqa: E402
+from sim.layout import SECTOR_R, _corners, _overlap, footprint, sample_layout, user_layout  # noqa: E402
 from sim.perceive import perceive  # noqa: E402
 from sim.scene import TableScene, render_available  # noqa: E402
 
@@ -57,6 +60,51 @@ def test_layout_is_seeded_and_non_overlapping():
     pts = np.array(first)
     d = np.linalg.norm(pts[:, None] - pts[None], axis=-1) + np.eye(len(pts))
     assert d.min() > 0.03
+
+
+def test_every_scenario_is_laid_out_fast_within_reach_and_apart():
+    catalog = load_catalog()
+    for users in (("host", "Furong"), ("host", "Furong", "Ana")):
+        people = user_layout(users)
+        for k, scenario in enumerate(catalog.scenarios()):
+            items = [catalog.item(name) for name in catalog.scene_of(scenario)]
+            seed = 1000 + k
+            started = time.perf_counter()
+            places = sample_layout(items, seed, people)
+            assert time.perf_counter() - started < 0.05
+            assert places == sample_layout(items, seed, people)
+            quads = [_corners(p.xy, p.yaw, np.array(footprint(it)) / 2 + 0.004)
+                     for p, it in zip(places, items)]
+            for a in range(len(quads)):
+                r = math.hypot(*places[a].xy)
+                assert 0.3 < r < 0.76, (scenario, items[a].name, r)
+                for u in people:
+                    assert math.dist(places[a].xy, u.palm[:2]) > 0.15
+                for b in range(a):
+                    assert not _overlap(quads[a], quads[b]), (scenario, items[a].name, items[b].name)
+
+
+def test_grasps_that_keep_clear_of_neighbours_come_first():
+    book = DetectedObject("book", (0.45, 0.0, 0.015), (0.15, 0.055, 0.03), 0.0, "red", (1, 0, 0), 0)
+    # a tall box beside the book's middle: centred grasps put a finger against it
+    box = DetectedObject("box", (0.46, 0.075, 0.05), (0.03, 0.03, 0.1), 0.0, "red", (1, 0, 0), 0)
+    alone = grasp_candidates(book)
+    assert clearance(alone[0], [box]) < CLEAR_ENOUGH
+    first = grasp_candidates(book, [box])[0]
+    assert first.kind == "top" and clearance(first, [box]) >= CLEAR_ENOUGH
+
+
+def test_wilson_interval_and_failure_categories():
+    low, high = wilson(990, 1000)
+    assert low == pytest.approx(0.9817, abs=1e-4) and high == pytest.approx(0.9946, abs=1e-4)
+    assert wilson(0, 0) == (0.0, 1.0)
+    assert failure_kind("") == ""
+    assert failure_kind("perception did not find the cup") == "perception"
+    assert failure_kind("unreachable: no grasp pose for cat is reachable") == "no reachable grasp"
+    assert failure_kind("slip during lift (2.1 cm)") == "slipped"
+    assert failure_kind("object fell off the table") == "dropped"
+    assert failure_kind("released 12.0 cm from host's palm") == "off the palm"
+    assert failure_kind("planning failed: RRTConnect Failed.") == "planning"
 
 
 def test_ground_truth_object_list():
@@ -98,6 +146,37 @@ def test_handover_succeeds(sim, item, to):
     assert 0 < result.sim_s < 40
 
 
+def test_full_scene_handovers(sim):
+    """A whole scenario (23 items, tight rows) on a tuning seed: an item of each row."""
+    scene = list(full_scene(27))
+    assert len(scene) == 23
+    sim.reset(seed=27, items=scene)
+    rows = {}
+    for place in sim.table.layout:
+        rows.setdefault(round(math.hypot(*place.xy), 2), place.name)
+    assert len(rows) >= 3
+    for k, item in enumerate(sorted(rows.values())):
+        sim.reset(seed=27)
+        result = sim.handover(item, ("host", "Furong")[k % 2])
+        assert result.success, (item, result.reason)
+    sim.reset(seed=0, items=ITEMS)
+
+
+def test_a_neighbour_in_the_way_is_moved_aside(sim):
+    """A handbag 1 cm beside the remote's whole length leaves no room for a finger: the robot
+    puts the handbag down elsewhere, then hands the remote over."""
+    sim.reset(seed=0, items=["remote", "handbag", "apple"])
+    sim.table.place_item("remote", 0.45, 0.0)
+    sim.table.place_item("handbag", 0.45, 0.055)
+    sim.table.place_item("apple", 0.40, -0.30)
+    sim.table.step(30)
+    result = sim.handover("remote", "host")
+    assert result.success, result.reason
+    moved = np.linalg.norm(np.array(sim.table.object_pose("handbag").p[:2]) - [0.45, 0.055])
+    assert moved > 0.05
+    sim.reset(seed=0, items=ITEMS)
+
+
 def test_unreachable_item_fails_cleanly(sim):
     sim.reset(seed=0)
     sim.table.place_item("donut", 0.78, 0.62)     # far corner of the table, out of reach
@@ -105,6 +184,7 @@ def test_unreachable_item_fails_cleanly(sim):
     result = sim.handover("donut", "host")
     assert not result.success
     assert result.reason.startswith(("unreachable", "planning failed"))
+    assert result.failure in ("no reachable grasp", "planning") and result.attempts == 3
     # the simulator stays usable after a failure
     sim.reset(seed=0)
     assert sim.handover("banana", "host").success
@@ -133,8 +213,28 @@ def test_cli_json_line():
     lines = out.stdout.strip().splitlines()
     assert len(lines) == 1
     data = json.loads(lines[0])
-    assert set(data) == {"item", "to", "success", "distance_m", "sim_s", "wall_s", "perception"}
+    assert set(data) == {"item", "to", "success", "reason", "detail", "attempts", "distance_m",
+                         "sim_s", "wall_s", "perception"}
     assert data["success"] is True and data["perception"] == "ground-truth"
+    assert data["reason"] is None and data["detail"] == ""
     bad = subprocess.run([sys.executable, "-c", harness, "sim", "handover", "unicorn", "--to",
                           "host"], cwd=PROJECT, env=env, capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "unknown item" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_cli_bench_reports_the_interval():
+    harness = ("import argparse, sys; from agent.cli.sim_command import register; "
+               "ap = argparse.ArgumentParser(); sub = ap.add_subparsers(dest='c', required=True); "
+               "register(sub); a = ap.parse_args(); sys.exit(a.handler(a))")
+    env = dict(os.environ, HANDOVER_NO_RENDER="1")
+    out = subprocess.run([sys.executable, "-c", harness, "sim", "bench", "--items", "apple",
+                          "--trials", "1", "--no-perception"],
+                         cwd=PROJECT, env=env, capture_output=True, text=True, timeout=180)
+    assert out.returncode == 0, out.stderr
+    data = json.loads(out.stdout.strip().splitlines()[-1])
+    assert data["handovers"] == 2 and data["successes"] == 2
+    assert data["wilson95"][0] < 1.0 == data["wilson95"][1]
+    assert "95% Wilson interval" in out.stderr
+    bad = subprocess.run([sys.executable, "-c", harness, "sim", "bench", "--seeds", "9-3"],
+                         cwd=PROJECT, env=env, capture_output=True, text=True, timeout=60)
+    assert bad.returncode == 2 and "--seeds" in bad.stderr
