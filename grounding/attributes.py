@@ -15,7 +15,6 @@ end. "Near me" is measured to the speaker's shoulder, "near you" to the robot ba
 """
 from __future__ import annotations
 
-import pickle
 from dataclasses import dataclass, fields, replace
 from typing import Mapping, Sequence
 
@@ -31,6 +30,7 @@ from grounding.description import Reference
 from grounding.object_index import object_index
 from grounding.perception import DetectedObject
 from grounding.ranking import Query, Ranking, evidence, standardise
+from grounding.store import seal, unseal
 from grounding.targets import resolve_person
 
 HUE_CENTRES = np.arange(0.0, 360.0, 30.0)
@@ -516,14 +516,11 @@ def fit(cases, plain: Sequence[Reference], weights: np.ndarray, fingerprint: str
 
 
 def dumps(model: WordModel) -> bytes:
-    return pickle.dumps(model)
+    return seal(model)
 
 
 def loads(data: bytes) -> WordModel | None:
-    try:
-        model = pickle.loads(data)
-    except Exception:  # a truncated or foreign file: the caller rebuilds it
-        return None
-    if not isinstance(model, WordModel) or not all(hasattr(model, f.name) for f in fields(WordModel)):
-        return None  # built by an older version of this module
+    model = unseal(data, WordModel)
+    if model is None or not all(hasattr(model, f.name) for f in fields(WordModel)):
+        return None  # unsigned, corrupt, or built by an older version of this module
     return model

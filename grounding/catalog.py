@@ -1,4 +1,5 @@
-"""The object catalog (corpora/objects.yaml): names, aliases, knowledge and physical proxies."""
+"""The object catalog (corpora/objects.yaml): names, aliases, knowledge and physical proxies; and
+a user's own catalog file (objects by name, knowledge derived: grounding/knowledge.py)."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -7,7 +8,7 @@ from itertools import combinations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints, ValidationError
 
 from grounding.store import CORPORA_DIR, InputError, read_yaml
 
@@ -132,10 +133,8 @@ def _checked(data, path: Path) -> _File:
 
 
 @lru_cache(maxsize=4)
-def load_catalog(path: Path | None = None) -> Catalog:
-    """The catalog in `path` (default CATALOG_PATH); InputError, naming the entry and field,
-    for anything malformed."""
-    path = path or CATALOG_PATH
+def read_catalog(path: Path) -> Catalog:
+    """The catalog in the file; InputError, naming the entry and field, for anything malformed."""
     file = _checked(read_yaml(path), path)
     return Catalog(
         items=tuple(Item(name=i.name, category=i.category, aliases=i.aliases, hypernyms=i.hypernyms,
@@ -145,3 +144,97 @@ def load_catalog(path: Path | None = None) -> Catalog:
         users=file.users,
         speaker=file.speaker,
     )
+
+
+_ACTIVE: list[Catalog] = []  # the table's catalog while a user's catalog is in use (use_catalog)
+
+
+def load_catalog(path: Path | None = None) -> Catalog:
+    """The catalog in `path`; without one, the catalog in use: CATALOG_PATH's, or the one
+    use_catalog() put in its place."""
+    if path is None and _ACTIVE:
+        return _ACTIVE[0]
+    return read_catalog(path or CATALOG_PATH)
+
+
+# load_catalog was the cached file reader: what its callers (the tests) still ask of it
+load_catalog.cache_clear = read_catalog.cache_clear  # type: ignore[attr-defined]
+load_catalog.__wrapped__ = read_catalog.__wrapped__  # type: ignore[attr-defined]
+
+
+def catalog_replaced() -> bool:
+    """Whether use_catalog() put another catalog in the built-in one's place."""
+    return bool(_ACTIVE)
+
+
+def use_catalog(catalog: Catalog | None) -> None:
+    """Make `catalog` the one load_catalog() gives (None: the built-in one again). The callers
+    that cache what they derive from it clear those caches (agent/learning/user_catalog.py)."""
+    _ACTIVE[:] = [catalog] if catalog is not None else []
+
+
+# -- a user's catalog file --------------------------------------------------------------------------
+Name = Annotated[str, StringConstraints(strip_whitespace=True, min_length=1, max_length=40,
+                                        pattern=r"^[A-Za-z][A-Za-z0-9' -]*$")]
+SIZES = {"small": (0.06, 0.04, 0.04), "medium": (0.1, 0.05, 0.06), "large": (0.14, 0.07, 0.1)}
+Grip = Annotated[float, Field(strict=True, gt=0, le=0.3)]
+DEFAULT_SHAPE, DEFAULT_SIZE, DEFAULT_COLOUR = "box", "medium", "grey"
+
+
+class UserObject(_Entry):
+    """One object of a user's catalog: only the name is needed."""
+    name: Name
+    aliases: tuple[Name, ...] = ()
+    category: Name | None = None
+    colour: Name | None = None
+    size: Literal["small", "medium", "large"] | tuple[Grip, Grip, Grip] | None = None
+    shape: Literal["box", "cylinder", "sphere", "capsule"] | None = None
+    description: Annotated[str, StringConstraints(strip_whitespace=True, min_length=1, max_length=300)] | None = None
+
+
+def _user_entry(data, index: int) -> str:
+    name = data[index].get("name") if isinstance(data[index], dict) else None
+    return f"entry {index + 1}" + (f" ({name!r})" if isinstance(name, str) else "")
+
+
+def read_user_catalog(path: Path) -> tuple[UserObject, ...]:
+    """A user's catalog file: a YAML list of objects (`- name: keys`); InputError naming the
+    file, the entry and the field for anything malformed, and for a name given twice."""
+    data = read_yaml(path)
+    if not isinstance(data, list) or not data:
+        raise InputError(f"{path}: expected a list of objects, e.g. '- name: keys'")
+    objects, seen = [], set()
+    for index, raw in enumerate(data):
+        if not isinstance(raw, dict):
+            raise InputError(f"{path}: {_user_entry(data, index)}: expected a mapping such as 'name: keys'")
+        try:
+            entry = UserObject.model_validate(raw)
+        except ValidationError as error:
+            first = error.errors()[0]
+            field = ".".join(map(str, first["loc"][:1]))
+            said = first["msg"].replace("a valid tuple", "a list").split(" or instance of")[0]
+            said = said.replace("String should match pattern", "a name has letters, digits, spaces, ' or - only; "
+                                "pattern").replace("'small','medium','large'", "small, medium or large")
+            raise InputError(f"{path}: {_user_entry(data, index)}, '{field}': {said}") from None
+        if entry.name.lower() in seen:
+            raise InputError(f"{path}: {_user_entry(data, index)}: the name is already used by another entry")
+        seen.add(entry.name.lower())
+        if entry.size is not None and not isinstance(entry.size, str) and min(entry.size[:2]) > 0.08:
+            raise InputError(f"{path}: {_user_entry(data, index)}, 'size': one horizontal side must be at "
+                             f"most 0.08 m, for the gripper to close on it")
+        if entry.colour is not None and colour_rgb(entry.colour) is None:
+            raise InputError(f"{path}: {_user_entry(data, index)}, 'colour': unknown colour {entry.colour!r} "
+                             f"(a colour name such as red, dark blue, beige)")
+        objects.append(entry)
+    return tuple(objects)
+
+
+def colour_rgb(name: str) -> tuple[float, float, float] | None:
+    """A colour name's RGB: as the built-in catalog paints it, else the CSS colour of that name."""
+    from matplotlib.colors import CSS4_COLORS, to_rgb
+
+    for item in read_catalog(CATALOG_PATH).items:
+        if item.colour == name.lower():
+            return item.rgb
+    css = CSS4_COLORS.get(name.lower().replace(" ", ""))
+    return tuple(round(v, 3) for v in to_rgb(css)) if css else None

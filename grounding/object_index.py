@@ -2,21 +2,21 @@
 from __future__ import annotations
 
 import hashlib
-import pickle
 import sys
 from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
 
-from grounding.catalog import CATALOG_PATH, Catalog, load_catalog
+from grounding.catalog import Catalog, load_catalog
 from grounding.embeddings import encode_batch, word_vector
-from grounding.store import cache_dir, write_atomic
+from grounding.store import cache_dir, seal, unseal, write_atomic
 
-INDEX_VERSION = "2"
+INDEX_VERSION = "3"
+GLOVE_DIMENSIONS = 50
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)  # hashed by identity: one index per catalog (ranking caches by it)
 class ObjectIndex:
     names: tuple[str, ...]
     name_vectors: np.ndarray          # MiniLM of "a <name>", one row per object
@@ -43,11 +43,14 @@ def _build(catalog: Catalog) -> ObjectIndex:
         for label in (item.name, *item.aliases):
             labels.append(label)
             label_owner.append(i)
-        for phrase in (*item.uses, *item.needs, *item.hypernyms):
+        # every object needs a row of each kind (the ranker takes each one's best): a name
+        # WordNet does not know has its description for knowledge, a zero GloVe vector
+        for phrase in (*item.uses, *item.needs, *item.hypernyms) or (item.description,):
             knowledge.append(phrase)
             knowledge_owner.append(i)
     glove = tuple(tuple(v for v in (word_vector(label.lower().split()) for label in (it.name, *it.aliases))
-                        if v is not None) for it in catalog.items)
+                        if v is not None) or (np.zeros(GLOVE_DIMENSIONS, dtype=np.float32),)
+                  for it in catalog.items)
     return ObjectIndex(
         names=catalog.names,
         name_vectors=encode_batch([f"a {item.name}" for item in catalog.items]),
@@ -62,18 +65,22 @@ def _build(catalog: Catalog) -> ObjectIndex:
     )
 
 
-@lru_cache(maxsize=2)
-def object_index(catalog_path=CATALOG_PATH) -> ObjectIndex:
-    """The index for a catalog file, rebuilt when the file's content changes."""
-    content = catalog_path.read_bytes()
-    key = hashlib.sha256(content + INDEX_VERSION.encode()).hexdigest()[:16]
+def object_index(catalog: Catalog | None = None) -> ObjectIndex:
+    """The index of a catalog (default: the one in use), rebuilt when its content changes."""
+    return _index(catalog or load_catalog())
+
+
+@lru_cache(maxsize=4)
+def _index(catalog: Catalog) -> ObjectIndex:
+    key = hashlib.sha256((repr(catalog) + INDEX_VERSION).encode()).hexdigest()[:16]
     path = cache_dir() / f"object-index-{key}.pkl"
     try:
-        return pickle.loads(path.read_bytes())
+        index = unseal(path.read_bytes(), ObjectIndex)
+        if index is not None:
+            return index
+        print("notice: the object-embedding cache is unreadable; rebuilding it", file=sys.stderr)
     except FileNotFoundError:
         pass
-    except Exception:
-        print("notice: the object-embedding cache is unreadable; rebuilding it", file=sys.stderr)
-    index = _build(load_catalog(catalog_path))
-    write_atomic(path, pickle.dumps(index))
+    index = _build(catalog)
+    write_atomic(path, seal(index))
     return index

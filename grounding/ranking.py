@@ -73,16 +73,16 @@ def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray
     return np.maximum.reduceat(similarities, starts, axis=1)[:, rows]
 
 
-_GLOVE: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+_GLOVE: dict[ObjectIndex, tuple[np.ndarray, np.ndarray]] = {}  # by index identity: one per catalog
 
 
 def _glove_labels(index: ObjectIndex) -> tuple[np.ndarray, np.ndarray]:
     """The GloVe vectors of every name and alias as one matrix, with their owners."""
-    if id(index) not in _GLOVE:
+    if index not in _GLOVE:
         vectors = [v for labels in index.glove_labels for v in labels]
         owners = [i for i, labels in enumerate(index.glove_labels) for _ in labels]
-        _GLOVE[id(index)] = (np.array(vectors, dtype=np.float32), np.array(owners))
-    return _GLOVE[id(index)]
+        _GLOVE[index] = (np.array(vectors, dtype=np.float32), np.array(owners))
+    return _GLOVE[index]
 
 
 def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = None) -> np.ndarray:
@@ -116,7 +116,7 @@ def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = N
 @lru_cache(maxsize=4096)
 def catalog_evidence(query: Query) -> np.ndarray:
     """The evidence rows of every catalog object: an utterance's are computed once, however
-    many turns of its request rank it again."""
+    many turns of its request rank it again (cleared when the catalog in use changes)."""
     index = object_index()
     return evidence(query, index.names, index)
 

@@ -13,12 +13,13 @@ from spacy.tokens import Doc, Token
 from grounding.attributes import WordModel
 from grounding.targets import resolve_person
 from nlu import model as nlu_model
+from nlu.acts import ActModel, act_of
 from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.references import recipient, references
 from nlu.rules import ITEM, TARGET, negated_tokens
-from nlu.understanding import Command, ItemWords, Kind, RequestType, Understanding
+from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
 MAX_ITEM_WORDS = 3
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
@@ -115,10 +116,12 @@ def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> 
 
 
 def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"),
-               speaker: str = "host", words: WordModel | None = None) -> Understanding:
+               speaker: str = "host", words: WordModel | None = None,
+               acts: ActModel | None = None) -> Understanding:
     """Everything the later stages need of one utterance, from one parse. With the attribute
     word model, an utterance the tagger finds no item in but that describes one ("the thing
-    nearest to me") has its describing words as item words."""
+    nearest to me") has its describing words as item words. With the act classifier, it also
+    says what dialogue act the utterance is (else every utterance is a request)."""
     users = tuple(users)
     text = clean(text if isinstance(text, str) else str(text))
     if not text:
@@ -127,10 +130,20 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
         return _unknown(text, "there are no words in that")
     doc = parse(text)
     said = references(doc, users)
-    u = replace(_understood(doc, text, users, speaker), reference=said,
-                deictic=any(t.lower_ in DEMONSTRATIVES for t in doc),
-                negative=any(t.lower_ in NEGATORS for t in doc))
+    u = _understood(doc, text, users, speaker)
+    u = replace(u, reference=said, deictic=any(t.lower_ in DEMONSTRATIVES for t in doc),
+                negative=any(t.lower_ in NEGATORS for t in doc),
+                act=act_of(doc, acts, bool(u.item)) if acts is not None else Act.REQUEST, clause=_is_clause(doc))
     return _described(u, users, speaker, words)
+
+
+def _is_clause(doc: Doc) -> bool:
+    """A sentence with a subject or an imperative ("I need to feed my monkey", "give me a cup"),
+    not a fragment that answers a question ("something sour", "the red one", "to cut paper")."""
+    if any(t.dep_ in {"nsubj", "nsubjpass", "expl", "csubj"} for t in doc):
+        return True
+    return any(t.dep_ == "ROOT" and t.tag_ == "VB" and not any(c.lower_ == "to" for c in t.children)
+               for t in doc)
 
 
 def _described(u: Understanding, users: tuple[str, ...], speaker: str, words: WordModel | None) -> Understanding:

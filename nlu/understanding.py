@@ -33,6 +33,24 @@ class Command(str, Enum):
     STOP = "stop"
 
 
+class Act(str, Enum):
+    """The dialogue act (issue 14): what the utterance does in the conversation. REQUEST covers
+    requests, feedback and commands, which go on to the request pipeline; the others are
+    answered from the world the agent keeps."""
+    REQUEST = "request"
+    GREETING = "greeting"
+    THANKS = "thanks"
+    GOODBYE = "goodbye"
+    CAPABILITIES = "capabilities"  # "what can you do?"
+    ASK_TABLE = "ask_table"        # "what is on the table / left?"
+    ASK_WHERE = "ask_where"        # "where is the remote?"
+    ASK_PEOPLE = "ask_people"      # "who is here?"
+    ASK_HISTORY = "ask_history"    # "what did I get?", "what did you just do?"
+    UNDO = "undo"                  # "take it back"
+    DECLINE = "decline"            # "no thanks, nothing": ends the open request
+    OUT_OF_SCOPE = "out_of_scope"  # something the agent cannot do
+
+
 class RequestType(str, Enum):
     CLEAR = "clear"
     VAGUE = "vague"
@@ -66,3 +84,5 @@ class Understanding:
     reference: Reference = field(default_factory=Reference)  # what it says of attributes, places
     deictic: bool = False          # it refers by pointing ("this", "that one", "there")
     negative: bool = False         # it has a negator ("no", "not that one")
+    act: Act = Act.REQUEST
+    clause: bool = False           # a sentence with a subject, not a fragment ("something sour")

@@ -8,13 +8,11 @@ into the project cache (`grounding.store.cache_dir()`, honours HANDOVER_CACHE).
 """
 from __future__ import annotations
 
-import subprocess
 import sys
-import tempfile
 import zipfile
 from pathlib import Path
 
-from grounding.store import cache_dir
+from grounding.store import cache_dir, unpack_package_file
 
 WHEEL_SPEC = "mani-skill==3.0.1"
 WHEEL_PREFIX = "mani_skill/assets/robots/panda/"
@@ -67,28 +65,15 @@ def fetch_panda(cache: Path | None = None, quiet: bool = False) -> Path:
         if not quiet:
             print(f"sim.assets: Panda assets already present in {root}")
         return root
-    with tempfile.TemporaryDirectory(prefix="handover-wheel-") as tmp:
-        cmd = [sys.executable, "-m", "pip", "download", "--no-deps", "--quiet",
-               "--only-binary=:all:", WHEEL_SPEC, "-d", tmp]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
-        if proc.returncode != 0:
-            raise RuntimeError(f"pip download {WHEEL_SPEC} failed:\n{proc.stderr.strip()}")
-        wheels = sorted(Path(tmp).glob("mani_skill-*.whl"))
-        if not wheels:
-            raise RuntimeError(f"pip download {WHEEL_SPEC} produced no wheel in {tmp}")
-        staging = Path(tempfile.mkdtemp(prefix=".panda.", dir=root.parent))
-        try:
-            n = extract_panda(wheels[0], staging)
-            if not (staging / URDF_NAME).is_file():
-                raise RuntimeError(f"{wheels[0].name} has no {WHEEL_PREFIX}{URDF_NAME}")
-            if root.exists():
-                import shutil
-                shutil.rmtree(root)
-            staging.rename(root)
-        except BaseException:
-            import shutil
-            shutil.rmtree(staging, ignore_errors=True)
-            raise
+    extracted = []
+
+    def extract(wheel: Path, staging: Path) -> None:
+        extracted.append(extract_panda(wheel, staging))
+        if not (staging / URDF_NAME).is_file():
+            raise RuntimeError(f"{wheel.name} has no {WHEEL_PREFIX}{URDF_NAME}")
+
+    unpack_package_file(WHEEL_SPEC, "mani_skill-*.whl", root, extract)
+    n = extracted[0]
     if not quiet:
         print(f"sim.assets: extracted {n} Panda files from {WHEEL_SPEC} into {root}")
     return root

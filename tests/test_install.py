@@ -6,7 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from grounding.store import cache_dir
+from grounding.store import cache_dir, config_dir
 
 PROJECT = Path(__file__).resolve().parent.parent
 
@@ -32,8 +32,10 @@ def test_installed_copy_runs_from_an_empty_directory(tmp_path):
     corpus.write_text("".join((PROJECT / "corpora/dev/dev.jsonl").read_text().splitlines(True)[:3]))
     empty, home = tmp_path / "empty", tmp_path / "home"
     empty.mkdir()
-    # a fresh HOME, but the models this machine built (building them again takes minutes)
-    env = {**os.environ, "PYTHONPATH": str(target), "HOME": str(home), "HANDOVER_CACHE": str(cache_dir())}
+    # a fresh HOME, but the models this machine built and the key that signed them (building
+    # them again takes minutes)
+    env = {**os.environ, "PYTHONPATH": str(target), "HOME": str(home), "HANDOVER_CACHE": str(cache_dir()),
+           "HANDOVER_CONFIG": str(config_dir())}
     for variable in ("HANDOVER_SESSIONS", "HANDOVER_DATA", "XDG_DATA_HOME"):  # sessions follow HOME
         env.pop(variable, None)
     before = _tree_state()

@@ -38,7 +38,9 @@ Or command the arm: "grasp the cup", "give it to Furong", "put it down (there)",
   /point ITEM   point at an object (or /point X Y: a spot on the table, metres); the gesture
                 goes with your next line, e.g. /point apple, then "give me this"
   /why    the ranking behind my last suggestion (scores and probabilities)
-  /scene  the objects on the table
+  /scene  the world now: what is on the table, in the gripper, and who has what
+  /add NAME [colour] [size]   put an object on the table, e.g. /add reading glasses red small
+  /remove NAME                take it off the table
   /users  the people at the table
   /reset  forget the open request
   /help   this text
@@ -134,6 +136,15 @@ def scene_table(scene: tuple[str, ...]) -> Table:
     return table
 
 
+def world_lines(world, users: tuple[str, ...]) -> list[str]:
+    """What is in the gripper and what each person has received (the session's world)."""
+    lines = [f"in the gripper: {world.held or 'nothing'}"]
+    for user in users:
+        got = world.received(user)
+        lines.append(f"{user} has: {', '.join(got) if got else 'nothing yet'}")
+    return lines
+
+
 def why_table(ranking) -> Table:
     table = Table(title="why: the last ranking")
     for column, justify in (("#", "right"), ("object", "left"), ("score", "right"),
@@ -199,7 +210,9 @@ class Chat:
             else:
                 self.console.print(why_table(ranking))
         elif name == "/scene":
-            self.console.print(scene_table(self.session.scene))
+            self.console.print(scene_table(self.session.world.table))
+            for line in world_lines(self.session.world, self.session.users):
+                self.note(line)
         elif name == "/users":
             self.note(users_line(self.session.users, self.session.speaker))
         elif name == "/reset":
@@ -209,6 +222,15 @@ class Chat:
                      else "Nothing was open. What would you like?")
         elif name == "/point":
             self.point(line.split()[1:])
+        elif name == "/add" and self.robot is not None:
+            self.note("/add works in a text chat (--no-sim); for the simulation, start it with --catalog FILE.yaml")
+        elif name == "/add":
+            from agent.learning.user_catalog import add_to_table
+            self.manager, said = add_to_table(self.manager, line.split()[1:])
+            self.note(said)
+        elif name == "/remove":
+            from agent.learning.user_catalog import remove_from_table
+            self.note(remove_from_table(self.manager, line.split()[1:]))
         elif name in {"/help", "/?"}:
             self.console.print(escape(HELP))
         else:

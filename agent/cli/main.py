@@ -14,9 +14,11 @@ from pathlib import Path
 from agent.cli.outcome import add_json, add_thresholds, verdict
 from agent.evaluation import sweep
 from agent.evaluation.cases import InputError
-from grounding.store import check_writable
+from agent.learning import user_catalog
+from grounding.store import CORPORA_DIR, check_writable
 
 MAX_DRAWS = 1000  # eval --draws: noise draws per pointing case
+FIT_CORPUS = CORPORA_DIR / "dev" / "dev.jsonl"  # what the ranker is fitted on: generalise's default
 
 
 def _version() -> str:
@@ -43,6 +45,7 @@ def _eval(args) -> int:
         raise InputError("--json prints the eval table only: it does not go with --modes or --calibrate")
     if args.out:
         check_writable(Path(args.out))  # now, not after the run
+    user_catalog.apply(args)
     cases = eval_cases(Path(args.corpus))
     grounding = trained().grounding
     with Progress(console=Console(stderr=True), transient=True, disable=args.quiet) as progress:
@@ -82,15 +85,16 @@ def _modes(args, analyses, weights) -> None:
 def _train(args) -> int:
     from rich.console import Console
 
-    from agent.learning.artefacts import attribute_model, dialogue_policy, train_all
+    from agent.learning.artefacts import act_model, attribute_model, dialogue_calibration, train_all
     from agent.learning.artefacts import ranker as load_ranker
 
     if args.if_needed:
         load_ranker()  # builds only what is missing or stale, with a notice
         attribute_model()
-        dialogue_policy()
+        act_model()
+        dialogue_calibration(args.jobs, args.backend)
         return 0
-    nlu, ranker = train_all()
+    nlu, ranker = train_all(args.jobs)
     console = Console()
     console.print(f"CRF: c1={nlu.c1} c2={nlu.c2} (cross-validated token F1 {nlu.cv_f1:.3f})")
     console.print("ranker weights: " + ", ".join(f"{w:+.2f}" for w in ranker.weights))
@@ -100,7 +104,8 @@ def _train(args) -> int:
     words = attribute_model()
     console.print(f"attribute words: {len(words.words)} describing, {len(words.relation_words)} relational, "
                   f"{len(words.heads)} kind words")
-    console.print(f"choice-question gap (calibrated on simulated dialogues): {dialogue_policy().choice_gap:g}")
+    policy, _ = dialogue_calibration(args.jobs, args.backend)
+    console.print(f"choice-question gap (calibrated on simulated dialogues): {policy.choice_gap:g}")
     return 0
 
 
@@ -124,6 +129,7 @@ def _sessions(args) -> int:
 
 def _chat(args) -> int:
     from agent.cli.chat import run_chat
+    user_catalog.apply(args)
     return run_chat(args)
 
 
@@ -132,6 +138,7 @@ def _dialogues(args) -> int:
     from agent.learning.artefacts import trained
     if args.json and args.verbose:
         raise InputError("--json prints the results only: it does not go with --verbose")
+    user_catalog.apply(args)
     return run_suites([Path(p) for p in args.paths], trained(), verbose=args.verbose,
                       jobs=args.jobs, backend=args.backend, as_json=args.json)
 
@@ -141,10 +148,36 @@ def _simulate(args) -> int:
     from agent.learning.artefacts import trained
     if args.out:
         check_writable(Path(args.out))  # now, not after the run
+    user_catalog.apply(args)
     summary = run_episodes(Path(args.episodes), trained(), Path(args.out) if args.out else None,
                            jobs=args.jobs, backend=args.backend, as_json=args.json)
     return verdict({"success": summary.success_rate, "mrr": summary.mrr,
                     "proposals": summary.mean_proposals, "questions": summary.mean_questions}, args)
+
+
+def _generalise(args) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+
+    from agent.cli.tables import generalisation_table
+    from agent.evaluation.cases import eval_cases
+    from agent.learning.artefacts import trained
+    from agent.learning.generalisation import generalise
+
+    cases = eval_cases(Path(args.corpus))
+    trained()  # the NLU, built on the built-in catalog
+    with Progress(console=Console(stderr=True), transient=True, disable=args.quiet) as progress:
+        result = generalise(cases, progress)
+    if args.json:
+        print(json.dumps(asdict(result)))
+    else:
+        console = Console(width=max(Console().width, 110))  # nine columns of numbers
+        console.print(generalisation_table(result, f"handover generalise {args.corpus}"))
+        names = result.new_names
+        console.print(f"item slot on {names.n} clear lines with the object words replaced by names the tagger never "
+                      f"saw: {names.item_accuracy:.3f} (as written: {names.original_accuracy:.3f}); e.g. "
+                      + "; ".join(names.examples[:3]), soft_wrap=True)
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -171,12 +204,14 @@ def build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--speaker", help="who is typing (default: the first user)")
     chat.add_argument("--no-sim", action="store_true", help="text only: no physics simulation")
     chat.add_argument("--sessions", help="where session logs go (default ~/.local/share/handover/sessions)")
+    user_catalog.add_options(chat)
     voice.add_chat_options(chat)
     chat.set_defaults(handler=_chat)
 
     train = sub.add_parser("train", help="rebuild the CRF tagger, classifiers and ranker weights")
     train.add_argument("--if-needed", action="store_true",
                        help="build only what is missing or out of date (what `make` runs)")
+    sweep.add_options(train)  # the CRF grid, and the choice-gap calibration's simulated dialogues
     train.set_defaults(handler=_train)
 
     ev = sub.add_parser("eval", help="slot accuracy and MRR per request type on a JSONL corpus")
@@ -191,6 +226,7 @@ def build_parser() -> argparse.ArgumentParser:
                     help="with --modes/--calibrate: point every case N times with fresh noise and average")
     sweep.add_options(ev)
     add_json(ev)
+    user_catalog.add_options(ev)
     add_thresholds(ev, {"mrr": 1, "slot": 1, "top1": 1})
     ev.set_defaults(handler=_eval)
 
@@ -198,6 +234,7 @@ def build_parser() -> argparse.ArgumentParser:
     dialogues.add_argument("paths", nargs="*", default=["corpora/dialogues"])
     dialogues.add_argument("--verbose", "-v", action="store_true", help="print every turn")
     sweep.add_options(dialogues)
+    user_catalog.add_options(dialogues)
     add_json(dialogues)
     dialogues.set_defaults(handler=_dialogues)
 
@@ -205,9 +242,17 @@ def build_parser() -> argparse.ArgumentParser:
     simulate.add_argument("episodes")
     simulate.add_argument("--out", help="write one result per episode here")
     sweep.add_options(simulate)
+    user_catalog.add_options(simulate)
     add_json(simulate)
     add_thresholds(simulate, {"success": 1, "mrr": 1}, {"proposals": math.inf, "questions": math.inf})
     simulate.set_defaults(handler=_simulate)
+
+    general = sub.add_parser("generalise", help="MRR on objects with derived knowledge only (leave one category out)")
+    general.add_argument("corpus", nargs="?", default=str(FIT_CORPUS),
+                         help="the labelled requests (default corpora/dev/dev.jsonl, what the ranker is fitted on)")
+    general.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_json(general)
+    general.set_defaults(handler=_generalise)
 
     sessions = sub.add_parser("sessions", help="list past chat sessions with their MRR")
     sessions.add_argument("--dir", help="the sessions directory (default ~/.local/share/handover/sessions)")

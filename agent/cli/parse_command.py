@@ -1,4 +1,4 @@
-"""`handover parse`: what the NLU understood of each text, as a table or as one JSON document.
+"""`handover parse`: what the NLU understood of each text (its dialogue act first), as a table or as one JSON document.
 
     handover parse "I am thirsty" "no, the red one" [--json] [--users host,Furong] [--speaker NAME]
     printf 'I am thirsty\\nnot for me\\n' | handover parse --json     # one text a line
@@ -16,13 +16,14 @@ from rich.table import Table
 
 
 def understood(texts: Iterable[str], users: tuple[str, ...], speaker: str) -> Iterator:
-    """Each text's Understanding, with the trained attribute word model (as the chat has it)."""
-    from agent.learning.artefacts import attribute_model
+    """Each text's Understanding, with the trained attribute word model and dialogue-act
+    classifier (as the chat has them)."""
+    from agent.learning.artefacts import act_model, attribute_model
     from nlu import understand
 
-    words = attribute_model()
+    words, acts = attribute_model(), act_model()
     for text in texts:
-        yield understand(text, users, speaker, words)
+        yield understand(text, users, speaker, words, acts)
 
 
 def _words(values) -> str:
@@ -35,7 +36,8 @@ def table(u) -> Table:
     t.add_column()
     relations = "; ".join(f"{' '.join(r.words)} -> {' '.join(r.landmark)}" for r in u.reference.relations)
     for name, value in (
-            ("kind", u.kind.value), ("request type", u.request_type.value if u.request_type else "-"),
+            ("act", u.act.value), ("kind", u.kind.value),
+            ("request type", u.request_type.value if u.request_type else "-"),
             ("item words", _words(u.item.words)), ("phrase", u.item.phrase or "-"),
             ("head", u.item.head or "-"), ("verb", u.item.verb or "-"), ("target", u.target or "-"),
             ("negated", _words(u.negated)), ("command", u.command.value if u.command else "-"),
@@ -66,7 +68,7 @@ def run(args) -> int:
 
 def register(subparsers) -> None:
     """Add `parse` to an argparse subparsers (agent/cli/main.py calls args.handler(args))."""
-    p = subparsers.add_parser("parse", help="what the NLU understood of a text (kind, item words, target, ...)")
+    p = subparsers.add_parser("parse", help="what the NLU understood of a text (act, kind, item words, target, ...)")
     p.add_argument("texts", nargs="*", metavar="TEXT", help="texts to parse (default: one a line from stdin)")
     p.add_argument("--json", action="store_true", help="one JSON document: a list, one object per text")
     p.add_argument("--users", default="host,Furong", help="people at the table (default host,Furong)")

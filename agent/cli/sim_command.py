@@ -12,6 +12,7 @@ from functools import partial
 from pathlib import Path
 
 from agent.evaluation import sweep
+from agent.learning import user_catalog
 
 log = logging.getLogger(__name__)
 
@@ -31,12 +32,18 @@ def register(subparsers) -> None:
     ho.add_argument("--items", default=None, help="comma-separated scene items (default: seeded)")
     ho.add_argument("--users", default=None, help="comma-separated users (default: catalog users)")
     ho.add_argument("--json", action="store_true", help="print one JSON line")
+    user_catalog.add_options(ho)
     ho.set_defaults(handler=_handover)
 
     be = sub.add_parser("bench", help="timing, perception and success numbers as JSON")
+    be.add_argument("--seeds", default=None, metavar="A-B",
+                    help="full scenes: on each seed, every item of a whole scenario (three "
+                         "categories) to each user (instead of --items/--all/--trials)")
     be.add_argument("--items", default="banana,cup,book,apple", help="comma-separated items")
     be.add_argument("--all", action="store_true", help="every catalog item")
-    be.add_argument("--trials", type=int, default=3, help="seeded runs per item and user")
+    be.add_argument("--trials", type=int, default=3, help="seeded 6-item scenes per item and user")
+    be.add_argument("--no-perception", action="store_true",
+                    help="skip the perception numbers (5 extra 12-item scenes)")
     sweep.add_options(be)
     be.set_defaults(handler=_bench)
 
@@ -54,6 +61,7 @@ def _error(msg: str) -> int:
 
 def _handover(args: argparse.Namespace) -> int:
     from grounding.catalog import load_catalog
+    user_catalog.apply(args, models=False)  # no ranking here: only the objects' bodies
     catalog = load_catalog()
     users = tuple(_split(args.users) or catalog.users)
     items = _split(args.items)
@@ -96,23 +104,58 @@ def _handover(args: argparse.Namespace) -> int:
 
 def _bench(args: argparse.Namespace) -> int:
     from grounding.catalog import load_catalog
+    from sim.bench import full_jobs, parse_seeds, small_jobs
     catalog = load_catalog()
-    items = list(catalog.names) if args.all else (_split(args.items) or [])
-    unknown = catalog.unknown(items)
-    if unknown or not items:
-        return _error(f"unknown item(s): {', '.join(unknown)}" if unknown else "no items")
+    if args.seeds is not None:
+        try:
+            jobs = full_jobs(parse_seeds(args.seeds))
+        except ValueError as exc:
+            return _error(f"--seeds: {exc}")
+    else:
+        items = list(catalog.names) if args.all else (_split(args.items) or [])
+        unknown = catalog.unknown(items)
+        if unknown or not items:
+            return _error(f"unknown item(s): {', '.join(unknown)}" if unknown else "no items")
+        jobs = small_jobs(items, args.trials)
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
     from sim.assets import AssetsMissing
-    from sim.bench import run
+    from sim.bench import run, wilson
 
-    def map_trials(trial, jobs):  # a worker builds its simulator on its first trial
-        return list(sweep.sweep(partial(sweep.each, trial), jobs, args.jobs, args.backend, warm=None))
+    console = Console(stderr=True)
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+               TextColumn("{task.fields[rate]}"), TimeRemainingColumn())
+    with Progress(*columns, console=console, transient=True,
+                  disable=logging.getLogger().level > logging.WARNING) as progress:
+        task = progress.add_task("handovers", total=len(jobs), rate="")
 
-    try:
-        report = run(items, args.trials, None, verbose=False, map_trials=map_trials)
-    except AssetsMissing as exc:
-        return _error(str(exc))
+        def map_trials(trial, jobs):  # a worker builds its simulator on its first trial
+            results = (map(trial, jobs) if args.jobs == 1 else
+                       sweep.sweep(partial(sweep.each, trial), jobs, args.jobs, args.backend, warm=None))
+            done, ok = [], 0
+            for result in results:  # the bar shows the success rate and its interval so far
+                done.append(result)
+                ok += int(result[0].success)
+                low, high = wilson(ok, len(done))
+                progress.update(task, advance=1, rate=f"{ok}/{len(done)} ok, 95% {low:.3f}-{high:.3f}")
+            return done
+
+        try:
+            report = run(jobs, None, verbose=False, map_trials=map_trials,
+                         perception=not args.no_perception)
+        except AssetsMissing as exc:
+            return _error(str(exc))
     summary = {k: report[k] for k in ("perception_source", "handovers", "successes", "success_rate",
-                                      "wall_s_median", "wall_s_p90", "sim_s_median",
-                                      "render_s_per_frame_median", "perception", "failures")}
+                                      "wilson95", "retried", "failures_by_reason",
+                                      "wall_s_median", "wall_s_p90", "wall_s_median_successes",
+                                      "sim_s_median", "render_s_per_frame_median", "perception",
+                                      "failures")}
+    if args.seeds is not None:
+        summary["seeds"] = args.seeds
+    low, high = report["wilson95"]
+    console.print(f"{report['successes']}/{report['handovers']} handovers succeeded "
+                  f"({report['success_rate']:.1%}, 95% Wilson interval {low:.1%}-{high:.1%}); "
+                  f"median wall time {report['wall_s_median']} s")
     print(json.dumps(summary))
     return 0

@@ -30,3 +30,24 @@ def sessions_table(sessions: list[SessionSummary]) -> Table:
                       str(s.requests), f"{s.mrr:.3f}" if s.mrr is not None else "-",
                       f"{len(s.scene)} items")
     return table
+
+
+def generalisation_table(result, title: str) -> Table:
+    """MRR per held-out category and request type, pooled, and hand-written vs derived knowledge."""
+    types = ("clear", "vague", "feeling", "all")
+    table = Table(title=f"MRR, {title} ({result.seconds / 60:.1f} min)")
+    for column in ("derived knowledge for", "fitted on", *types, "n", "MiniLM baseline"):
+        table.add_column(column, justify="left" if column.startswith("derived") else "right")
+
+    def add(label: str, rows, fitted: str) -> None:
+        by_type = {row.type: row for row in rows}
+        table.add_row(label, fitted, *(f"{by_type[t].mrr:.3f}" if t in by_type else "-" for t in types),
+                      str(rows[-1].n), f"{rows[-1].baseline_mrr:.3f}")
+
+    for held in result.held_out:
+        add(f"{held.category} (held out)", held.rows, f"{held.fitted_on} lines")
+    add("each held out, pooled", result.pooled, "")
+    table.add_section()
+    add("none: hand-written (cross-validated)", result.hand_written, "5 folds")
+    add("all 41 (cross-validated)", result.derived, "5 folds")
+    return table

@@ -5,6 +5,7 @@
     handover voice-bench --set dev             # the dev set from audio: WER, and MRR beside text
     handover voice-bench --hotwords none       # the same without the scene's names as hints
     handover voice-bench --set dev --sweep     # calibrate nlu.sound_alike's scene prior (odd scenes)
+    handover voice-bench --jobs 2              # the clips on two worker processes (joblib)
 
 WER is word-level (jiwer) after a plain normaliser (case, punctuation, contractions as Whisper's
 English normaliser spells them out, "cannot" as "can not", small numbers), of the recogniser's
@@ -23,7 +24,7 @@ import re
 import statistics
 import time
 from dataclasses import dataclass
-from functools import partial
+from functools import lru_cache, partial
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -31,7 +32,10 @@ from rich.console import Console
 from rich.progress import Progress
 from rich.table import Table
 
-from grounding.store import CORPORA_DIR
+from agent.evaluation.sweep import add_options as add_sweep_options
+from agent.evaluation.sweep import each
+from agent.evaluation.sweep import sweep as run_sweep
+from grounding.store import CORPORA_DIR, check_writable, write_atomic
 
 if TYPE_CHECKING:  # spaCy and the voice models load when the bench runs, not at start-up
     from nlu.sound_alike import Hearing
@@ -140,22 +144,30 @@ def sound_alike(clip: dict):
     return for_scene(clip.get("scene") or load_catalog().names, clip["users"])
 
 
-def transcribe_all(clips: list[dict], folder: Path, mode: str, correct: bool, prompt: bool,
-                   progress: Progress) -> list[Heard]:
-    from nlu.speech import PROMPT, Transcriber, read_audio
+@lru_cache(maxsize=2)
+def _transcriber(prompt: bool):
+    """Whisper, loaded once per process (per worker with --jobs)."""
+    from nlu.speech import PROMPT, Transcriber
 
-    model = Transcriber(prompt=PROMPT if prompt else None)
-    task = progress.add_task(f"transcribing ({mode} hints)", total=len(clips))
-    heard = []
-    for clip in clips:
-        started = time.perf_counter()
-        result = model.transcribe(read_audio(folder / clip["file"]), hints(clip, mode))
-        hearing = None
-        if correct:
-            hearing = sound_alike(clip).hear(result.text, partial(model.likelihoods, result))
-        heard.append(Heard(clip, result.text, time.perf_counter() - started, hearing))
-        progress.advance(task)
-    return heard
+    return Transcriber(prompt=PROMPT if prompt else None)
+
+
+def _hear(folder: Path, mode: str, correct: bool, prompt: bool, clip: dict) -> Heard:
+    from nlu.speech import read_audio
+
+    model = _transcriber(prompt)
+    started = time.perf_counter()
+    result = model.transcribe(read_audio(folder / clip["file"]), hints(clip, mode))
+    hearing = sound_alike(clip).hear(result.text, partial(model.likelihoods, result)) if correct else None
+    return Heard(clip, result.text, time.perf_counter() - started, hearing)
+
+
+def transcribe_all(clips: list[dict], folder: Path, mode: str, correct: bool, prompt: bool,
+                   progress: Progress, jobs: int = 1, backend: str = "loky") -> list[Heard]:
+    """Every clip heard, on `jobs` workers (each loads Whisper once); latency is per clip, so
+    with more workers than cores it includes waiting for one."""
+    work = partial(each, partial(_hear, folder, mode, correct, prompt), description=f"transcribing ({mode} hints)")
+    return list(run_sweep(work, clips, jobs, backend, progress, warm=None))
 
 
 def hearing_summary(heard: list[Heard]) -> dict:
@@ -230,6 +242,8 @@ def run(args) -> int:
         from agent.evaluation.cases import InputError
         raise InputError("--sweep calibrates sound-alike on the dev set: use it with --set dev "
                          "and sound-alike on")
+    if args.out:
+        check_writable(Path(args.out))  # before the clips are heard, not after
     tool = speech_tool()
     console = Console()
     report: dict = {"hotwords": args.hotwords}
@@ -245,13 +259,13 @@ def run(args) -> int:
         records = {r["id"]: r for r in read_manifest(manifest)}
         clips = [{**records[c["id"]], **c} for c in clips]
         heard = transcribe_all(clips, manifest.parent, args.hotwords, args.sound_alike == "on",
-                               args.prompt == "on", progress)
+                               args.prompt == "on", progress, args.jobs, args.backend)
         report["hearing"] = hearing_summary(heard)
         if args.out:
-            Path(args.out).write_text("".join(json.dumps({"id": h.clip["id"], "text": h.clip["text"],
-                                                          "recogniser": h.raw, "heard": h.text,
-                                                          "seconds": round(h.seconds, 3)})
-                                              + "\n" for h in heard), encoding="utf-8")
+            write_atomic(Path(args.out), "".join(json.dumps({"id": h.clip["id"], "text": h.clip["text"],
+                                                             "recogniser": h.raw, "heard": h.text,
+                                                             "seconds": round(h.seconds, 3)})
+                                                 + "\n" for h in heard).encode("utf-8"))
         if args.set == "dev":
             report["mrr"] = dev_mrr(heard, tool.DEV, progress)
         if args.sweep:
@@ -307,4 +321,5 @@ def register(sub) -> None:
     command.add_argument("--limit", type=int, help="only this many clips, spread over the set")
     command.add_argument("--out", help="write each clip's transcript here (JSONL)")
     command.add_argument("--json", action="store_true", help="print one JSON object")
+    add_sweep_options(command)
     command.set_defaults(handler=run)

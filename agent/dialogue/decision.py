@@ -4,8 +4,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from enum import Enum
 
+from agent.dialogue.world import Delivery, World
 from grounding.ranking import Ranking
-from nlu.understanding import Understanding
+from nlu.understanding import Act, Understanding
 from sim.program import Step
 
 
@@ -24,6 +25,10 @@ class Action(str, Enum):
     CLEAR = "clear"                # forget the program
     STOP = "stop"                  # stop what runs (and the recording)
     REFUSE = "refuse"              # a direct command that cannot be done now (Decision.refusal)
+    ANSWER = "answer"              # a greeting, a question about the world, ... (Decision.answer)
+    UNDO = "undo"                  # the last hand-over taken back onto the table
+    NOT_HERE = "not_here"          # the object asked for is not on the table, and nothing else fits
+    PROPOSE_PLAN = "propose_plan"  # several hand-overs asked for at once, confirmed once (Decision.plan)
 
 
 class Refusal(str, Enum):
@@ -33,6 +38,24 @@ class Refusal(str, Enum):
     NOT_HERE = "not_here"          # nothing on the table fits the name
     NO_PROGRAM = "no_program"      # execute / clear with nothing recorded
     RECORDING = "recording"        # "record a program" while recording
+
+
+@dataclass(frozen=True)
+class Answer:
+    """What a dialogue act other than a request is answered with: the world as it is now."""
+    act: Act
+    world: World
+    people: tuple[str, ...] = ()       # ask_people: who is at the table; ask_history: who was asked about
+    item: str | None = None            # ask_where: the object asked about, if it is one
+    asked: str = ""                    # ask_where: the words asked about, when they name no object
+    near: str | None = None            # ask_where: the person the object is nearest to
+
+
+@dataclass(frozen=True)
+class Missing:
+    """The words named an object that is not on the table (and who has it, if it was handed over)."""
+    words: str
+    holder: str | None = None
 
 
 # Actions that put one item to the person as a yes/no question.
@@ -46,6 +69,11 @@ class Decision:
     target: str | None = None
     step: Step | None = None       # Action.ARM: the command
     refusal: Refusal | None = None
+    answer: Answer | None = None   # Action.ANSWER
+    missing: Missing | None = None   # said first: what was asked for is not on the table
+    dropped: tuple[str, ...] = ()  # said first: the open question a new request replaced
+    passed_from: str | None = None  # Action.HAND_OVER of an object someone already had
+    plan: tuple[Delivery, ...] = ()  # PROPOSE_PLAN, and the HAND_OVER that carries it out, in order
 
     @property
     def item(self) -> str | None:

@@ -1,26 +1,39 @@
 """The dialogue manager: one turn = understand -> rank -> decide -> act, over one Session."""
 from __future__ import annotations
 
+import re
 import time
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
 from agent.dialogue import direct_commands as commands
-from agent.dialogue import replies
-from agent.dialogue.decision import Action, Decision, Outcome, Turn
+from agent.dialogue import replies, spelling
+from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Turn
 from agent.dialogue.policy import Policy
 from agent.dialogue.robot import Robot, TextOnly
 from agent.dialogue.session_log import SessionLog
 from agent.dialogue.state import RequestState
+from agent.dialogue.world import Delivery, World
 from agent.dialogue.world_view import seen_layout
+from grounding.catalog import load_catalog
 from grounding.fusion import Evidence
 from grounding.gesture import Pointing, pointed
 from grounding.ground import GroundingModel, ground
 from grounding.ranking import Query, Ranking, named, ruled_out
 from grounding.view import SceneView
-from nlu import Kind, Understanding, understand
+from nlu import Kind, RequestType, Understanding, understand
+from nlu import model as nlu_model
+from nlu.acts import ActModel
+from nlu.lexicon import PLACEHOLDERS
+from nlu.understanding import Act
+from sim.program import Op
 
 TARGET_ONLY_KINDS = {Kind.REQUEST, Kind.NO_INFO, Kind.COMMAND}
+PARTS = re.compile(r"\s*,?\s*\band (?:then )?(?:also )?", re.IGNORECASE)  # "X for me and Y for Furong"
+WORLD_ACTS = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
+              Act.OUT_OF_SCOPE}  # answered from the world as it is, the open question kept
+ABOUT_NOTHING = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
+                 Act.DECLINE}  # acts that name no object: one that names an object on the table asks for it
 
 
 @dataclass
@@ -35,6 +48,10 @@ class Session:
     last_ranking: Ranking | None = None
     log: SessionLog | None = None
     program: commands.Program = commands.Program()   # direct commands recorded for replay
+    world: World = field(init=False)   # the table, the hand and who has what, as turns go by
+
+    def __post_init__(self) -> None:
+        self.world = World.of(self.scene)
 
     @property
     def mrr(self) -> float | None:
@@ -56,6 +73,7 @@ class Learned:
     (agent/learning builds them)."""
     grounding: GroundingModel
     policy: Policy
+    acts: ActModel | None = None     # without it every utterance is a request
 
     def with_choice_gap(self, gap: float) -> "Learned":
         return replace(self, policy=replace(self.policy, choice_gap=gap))
@@ -73,6 +91,9 @@ class DialogueManager:
         self.session = session
         self.grounding = learned.grounding
         self.policy = learned.policy
+        self.acts = learned.acts
+        self.catalog = load_catalog()
+        self.vocabulary = spelling.vocabulary(nlu_model.load())
         self.robot = robot or TextOnly()
         # the table as the agent sees it now (the simulator's perception, or the seeded layout)
         self.look = look or (lambda: seen_layout(session.scene, session.users))
@@ -82,7 +103,8 @@ class DialogueManager:
         """One utterance, with the pointing gesture that came with it, if any."""
         started = time.perf_counter()
         session = self.session
-        understanding = understand(text, session.users, session.speaker, self.grounding.words)
+        understanding = spelling.corrected(
+            understand(text, session.users, session.speaker, self.grounding.words, self.acts), self.vocabulary)
         evidence = self.pointed_evidence(gesture) if gesture is not None else None
         spot = gesture.table_spot() if gesture is not None else None  # "put it down there"
         decided = self._decide(understanding, session.request, evidence, spot)
@@ -105,13 +127,15 @@ class DialogueManager:
 
     def pointed_evidence(self, gesture: Pointing) -> Evidence:
         """What a pointing gesture says about each object of the chat's scene."""
-        scene = set(self.session.scene)
+        scene = set(self.table)
         view = self.look()
         return pointed(gesture, [o for o in view.objects if o.name in scene] if view else [])
 
     # -- decide -------------------------------------------------------------------------------
     def _decide(self, u: Understanding, request: RequestState | None, pointing: Evidence | None = None,
                 spot: tuple[float, float] | None = None) -> Decided:
+        if self._conversation(u):
+            return self._conversational(u, request)
         if pointing is not None and not u.item and u.kind is not Kind.COMMAND and u.deictic:
             return self._pointed_at(u, request, pointing)  # "give me this"; "put it there" is a command
         if pointing is not None and request is not None:
@@ -120,10 +144,17 @@ class DialogueManager:
             return Decided(Decision(Action.NOT_UNDERSTOOD), request)
         if u.kind is Kind.NEVER_MIND:
             return Decided(Decision(Action.CANCEL), request, closed_rr=0.0 if request else None)
+        passed = self._passed_on(u, request)
+        if passed is not None:
+            return passed
         context = self._command_context(request, spot)
         if commands.is_command(u, context):
             return Decided(commands.decide(u, context), request)
 
+        if request is not None and request.plan:
+            planned = self._planned(u, request)
+            if planned is not None:
+                return planned
         if request is None or not request.offered:
             if u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE} or (u.kind is Kind.NO_INFO and not u.item):
                 return Decided(Decision(Action.NOTHING_PENDING), request)
@@ -142,29 +173,179 @@ class DialogueManager:
                 return answered
         elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"
             return self._offer(request, request.offered, self._ranking(request))
-        if u.kind is Kind.NO_INFO or len(request.offered) > 1 or u.target is None:
+        if u.kind is Kind.NO_INFO or (not u.clause and (len(request.offered) > 1 or u.target is None)):
             # "the red fruit" / "something crunchy" while an offer is open: more about the same
             return self._refine(u, request)
-        return self._start(u, abandoned=request, pointed=pointing)  # "Actually, I'm thirsty": a new request
+        # "Actually, I'm thirsty", "oh wait, it's raining": a sentence that answers nothing is a new request
+        return self._start(u, abandoned=request, pointed=pointing)
+
+    def _conversation(self, u: Understanding) -> bool:
+        """Whether the act is answered as such: an act that names an object on the table asks for
+        it ("isn't that my backpack?"), "put it back" holding something is a command, and what the
+        agent cannot do takes a sentence ("the book" is no task)."""
+        if u.act is Act.REQUEST or u.act in ABOUT_NOTHING and named(u.item.words, self.table):
+            return False
+        if u.act is Act.UNDO and self.robot.held is not None:  # "put it back": what the hand holds
+            return False
+        return u.act is not Act.OUT_OF_SCOPE or u.clause
+
+    def _conversational(self, u: Understanding, request: RequestState | None) -> Decided:
+        """Greetings, questions about the world, undo, declining, what the agent cannot do."""
+        world = self.session.world
+        if u.act is Act.DECLINE:  # "no thanks, nothing": the open request ends
+            return Decided(Decision(Action.CANCEL), request, closed_rr=0.0 if request else None)
+        if u.act is Act.UNDO:
+            if world.last is None:
+                return Decided(Decision(Action.ANSWER, answer=Answer(u.act, world)), request)
+            return Decided(Decision(Action.UNDO, (world.last.item,), world.last.to), request)
+        if u.act in WORLD_ACTS:
+            people = self.session.users if u.act is Act.ASK_PEOPLE else ()
+            return Decided(Decision(Action.ANSWER, answer=Answer(u.act, world, people)), request)
+        if u.act is Act.ASK_HISTORY:
+            asked = self._people_named(u)
+            return Decided(Decision(Action.ANSWER, answer=Answer(u.act, world, asked)), request)
+        where = self._where(u)
+        if where.item is None and where.asked and u.kind is Kind.REQUEST:
+            return self._start(u)  # "where's that thing you fly?": the words describe what is wanted
+        if where.item in world.table and not (request and request.offered):  # it is there: offer it
+            request = opening_request(u, self.session.speaker, self.table).offering((where.item,))
+            return Decided(Decision(Action.ANSWER, (where.item,), request.target, answer=where), request)
+        return Decided(Decision(Action.ANSWER, answer=where), request)
+
+    def _people_named(self, u: Understanding) -> tuple[str, ...]:
+        """The people an utterance is about: its target, or the users it names."""
+        if u.target is not None:
+            return (u.target,)
+        said = {w.strip("?!.,'s").lower() for w in u.text.split()}
+        return tuple(user for user in self.session.users if user.lower() in said)
+
+    def _where(self, u: Understanding) -> Answer:
+        """Where the object asked about is: on the table (nearest to whom), with someone, or nowhere."""
+        world = self.session.world
+        words = u.item.words or u.reference.words
+        asked = named(words, world.scene)
+        if len(asked) != 1:
+            return Answer(Act.ASK_WHERE, world, asked=u.item.phrase or " ".join(words))
+        item = next(iter(asked))
+        near = None
+        view = self.look() if item in world.table else None
+        seen = view.find(item) if view is not None else None
+        if seen is not None and view.people:
+            near = min(view.people, key=lambda p: (view.people[p][0] - seen.centroid[0]) ** 2
+                       + (view.people[p][1] - seen.centroid[1]) ** 2)
+        return Answer(Act.ASK_WHERE, world, item=item, near=near)
+
+    def _passed_on(self, u: Understanding, request: RequestState | None) -> Decided | None:
+        """"Actually, that one is for Furong" after a hand-over: the object goes on to them."""
+        last = self.session.world.last
+        if (last is None or self.robot.held is not None or (request is not None and request.offered)
+                or u.target is None or u.target == last.to or u.kind is Kind.COMMAND and u.command
+                not in {None, commands.Command.GIVE}):
+            return None
+        if u.item:  # "can I have the orange?" asks for it: it is not on the table
+            return None
+        return Decided(Decision(Action.HAND_OVER, (last.item,), u.target, passed_from=last.to), request)
+
+    def _plan(self, u: Understanding) -> tuple[Delivery, ...]:
+        """"The apple for me and the book for Furong": each part that names one object on the
+        table is a hand-over, for whom it names or for whom the part before it named."""
+        if (u.request_type is not RequestType.CLEAR or len(named(u.item.words, self.table)) < 2
+                or len(PARTS.split(u.text)) < 2):
+            return ()  # "it's raining cats and dogs" names two objects, and asks for neither
+        session = self.session
+        plan, to = [], session.speaker
+        for text in PARTS.split(u.text):
+            part = spelling.corrected(understand(text, session.users, session.speaker, None, None),
+                                      self.vocabulary)
+            items = named(part.item.words, self.table) - {d.item for d in plan}
+            to = part.target or to
+            if len(items) == 1:
+                plan.append(Delivery(next(iter(items)), to))
+        return tuple(plan) if len(plan) > 1 else ()
+
+    def _planned(self, u: Understanding, request: RequestState) -> Decided | None:
+        """An answer to a proposed plan: yes carries it out, no drops it, and a correction that
+        names one object changes the part for its person ("no, the apple for me"). None: news."""
+        if u.kind is Kind.YES:
+            return Decided(Decision(Action.HAND_OVER, request.offered, request.plan[0].to, plan=request.plan),
+                           request, closed_rr=1.0 / request.offers)
+        if u.kind in {Kind.NO, Kind.OTHER_ONE}:
+            return Decided(Decision(Action.CANCEL), request, closed_rr=0.0)
+        items = named(u.item.words, self.table)
+        if u.kind not in {Kind.NO_INFO, Kind.REQUEST} or len(items) != 1:
+            return None
+        item, to = next(iter(items)), u.target or self.session.speaker
+        plan = tuple(Delivery(item, d.to) if d.to == to else d for d in request.plan
+                     if d.item != item or d.to == to)
+        if plan == request.plan:
+            return None
+        return self._propose_plan(request, plan)
+
+    @staticmethod
+    def _propose_plan(request: RequestState, plan: tuple[Delivery, ...]) -> Decided:
+        request = replace(request.offering(tuple(d.item for d in plan)), plan=plan)
+        return Decided(Decision(Action.PROPOSE_PLAN, request.offered, plan[0].to, plan=plan), request)
 
     def _start(self, u: Understanding, abandoned: RequestState | None = None,
                pointed: Evidence | None = None) -> Decided:
-        decided = self._propose(opening_request(u, self.session.speaker, self.session.scene, pointed))
+        request = opening_request(u, self.session.speaker, self.table, pointed)
+        plan = self._plan(u)
+        if plan:
+            if abandoned is not None:
+                self.session.rrs.append(0.0)
+            decided = self._propose_plan(request, plan)
+            return replace(decided, decision=replace(decided.decision, dropped=abandoned.offered if abandoned else ()))
+        by_name = named(u.item.words, self.table) - request.rejected
+        # a request that names one object on the table ("I'd rather have the broccoli") proposes it
+        decided = (self._offer(request, tuple(by_name), self._ranking(request)) if len(by_name) == 1
+                   else self._propose(request))
         if abandoned is not None:  # a new request mid-dialogue closes the old one unanswered
             self.session.rrs.append(0.0)
-        return decided
+            decided = replace(decided, decision=replace(decided.decision, dropped=abandoned.offered))
+        missing = self._missing(u)
+        if missing is None:
+            return decided
+        if decided.decision.action in {Action.NOTHING_FITS, Action.GIVE_UP}:
+            # nothing else does its job: say so, and leave the request closed
+            return Decided(Decision(Action.NOT_HERE, target=decided.decision.target, missing=missing,
+                                    dropped=decided.decision.dropped), None, decided.ranking)
+        return replace(decided, decision=replace(decided.decision, missing=missing))
+
+    def _missing(self, u: Understanding) -> Missing | None:
+        """The object the words name when it is not on the table: a catalog object (maybe handed
+        over) or, for a request by name, a thing the catalog does not have ("a knife")."""
+        words, world = u.item.words, self.session.world
+        said = tuple(w.strip(",.!?'").lower() for w in u.text.split())  # "scissors", whose lemma is "scissor"
+        if not words or named(words + said, world.table) or u.request_type is RequestType.FEELING:
+            return None  # a feeling names things in passing ("so many books to carry")
+        hits = named(words, self.catalog.names)
+        elsewhere = [name for name in self.catalog.names if name in hits]
+        if elsewhere:
+            name = elsewhere[0]
+            said = u.item.head if u.item.head and named((u.item.head,), (name,)) else name
+            return Missing(said, world.holder(name))
+        head = u.item.head
+        asks_for_something = any(w.strip(",.!?").lower() in PLACEHOLDERS for w in u.text.split())
+        if (u.item.verb is None and head and head.isalpha() and head not in self.vocabulary.known
+                and not asks_for_something):  # a thing nobody here ever mentioned; not "something for my desk"
+            return Missing(head)
+        return None
+
+    @property
+    def table(self) -> tuple[str, ...]:
+        """The candidates: what is on the table now."""
+        return self.session.world.table
 
     def _refine(self, u: Understanding, request: RequestState) -> Decided:
         """"No, something sour": paper Eq. 4 with the new words; a bare "no, ..." moves on."""
         offered = request.offered
         request = request.rejecting(offered)
-        request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.session.scene))
+        request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.table))
         if not u.item:
             return self._propose(request)
         request = request.with_query(query_of(u))
         # "no, the apple": a correction that names one object decides, even one turned down earlier
-        by_name = named(u.item.words, self.session.scene) - ruled_out(u.negated, self.session.scene) \
-            - set(offered)
+        by_name = named(u.item.words, self.table) - ruled_out(u.negated, self.table) - set(offered)
         if len(by_name) == 1:
             request = replace(request, rejected=request.rejected - by_name)
             return self._offer(request, tuple(by_name), self._ranking(request))
@@ -174,7 +355,7 @@ class DialogueManager:
         """"Give me this", "no, that one" with a pointing gesture: the words only point, so the
         gesture says which object; a "no" turns the open offer down first."""
         if request is None or not request.offered:
-            return self._propose(opening_request(u, self.session.speaker, self.session.scene, pointing))
+            return self._propose(opening_request(u, self.session.speaker, self.table, pointing))
         if u.negative:
             request = request.rejecting(request.offered)
         request = replace(request, pointed=pointing, target=u.target or request.target)
@@ -220,7 +401,7 @@ class DialogueManager:
         by_name = named(u.item.words, request.offered)
         if len(by_name) == 1:
             return self._accept(request, next(iter(by_name)))
-        if len(request.offered) < 2:
+        if len(request.offered) < 2 or u.clause:  # a sentence that names neither is a new request
             return None
         refined = request.with_query(query_of(u))
         ranking = self._ranking(refined)
@@ -233,30 +414,57 @@ class DialogueManager:
     # -- rank ---------------------------------------------------------------------------------
     def _ranking(self, request: RequestState) -> Ranking:
         session = self.session
-        return ground(request.queries, session.scene, self.grounding, session.speaker, self.look,
+        return ground(request.queries, self.table, self.grounding, session.speaker, self.look,
                       request.rejected, request.pointed)
 
     # -- act ----------------------------------------------------------------------------------
     def _command_context(self, request: RequestState | None, spot) -> commands.Context:
         session = self.session
         return commands.Context(
-            session.scene, session.speaker, self.robot.held, session.program,
+            self.table, session.speaker, self.robot.held, session.program,
             offer_open=bool(request and request.offered),
-            rank=lambda u: ground((query_of(u),), session.scene, self.grounding, session.speaker),
+            rank=lambda u: ground((query_of(u),), self.table, self.grounding, session.speaker),
             policy=self.policy, spot=spot)
 
     def _act(self, decision: Decision) -> Outcome | None:
+        session = self.session
         if decision.action in commands.COMMAND_ACTIONS:
-            outcome, self.session.program = commands.act(decision, self.robot, self.session.program)
+            outcome, session.program = commands.act(decision, self.robot, session.program)
+            if outcome.success and decision.step is not None:
+                session.world = self._moved(decision)
             return outcome
+        if decision.action is Action.UNDO:  # the world's record; the arm does not fetch it back
+            session.world = session.world.undoing()
+            return None
         if decision.action is not Action.HAND_OVER:
             return None
+        if decision.plan:  # in order; a failed step is reported and the rest still done
+            done = [self._hand_over(replace(decision, items=(d.item,), target=d.to, plan=())) for d in decision.plan]
+            return Outcome(all(o.success for o in done), "; ".join(dict.fromkeys(o.detail for o in done if o.detail)),
+                           next((o.snapshot for o in reversed(done) if o.snapshot), None))
+        return self._hand_over(decision)
+
+    def _hand_over(self, decision: Decision) -> Outcome:
+        session = self.session
         outcome = self.robot.hand_over(decision.item, decision.target)
         if not outcome.success:  # one retry: slips and planning failures are often transient
             retry = self.robot.hand_over(decision.item, decision.target)
             outcome = replace(retry, detail=f"{outcome.detail}; retried: {retry.detail}")
-        self.session.program = commands.recorded_handover(self.session.program, decision, outcome)
+        if outcome.success:
+            session.world = session.world.delivering(decision.item, decision.target)
+        session.program = commands.recorded_handover(session.program, decision, outcome)
         return outcome
+
+    def _moved(self, decision: Decision) -> World:
+        """The world after a direct command the arm carried out."""
+        world, step = self.session.world, decision.step
+        if step.op is Op.GRASP:
+            return world.grasping(step.item)
+        if step.op is Op.GIVE:
+            return world.delivering(decision.item, step.to)
+        if step.op in {Op.PUT_DOWN, Op.OPEN_GRIPPER}:
+            return world.putting_down()
+        return world
 
 
 def query_of(u: Understanding) -> Query:

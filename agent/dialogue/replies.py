@@ -1,9 +1,10 @@
 """What the agent says, and what a turn leaves in the session log."""
 from __future__ import annotations
 
-from agent.dialogue.decision import Action, Decision, Outcome, Refusal
+from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Refusal
 from agent.dialogue.state import RequestState
 from nlu import Understanding
+from nlu.understanding import Act
 from sim.program import Op
 
 
@@ -18,17 +19,58 @@ def question(decision: Decision, speaker: str) -> str:
     return f"Do you mean the {decision.item}, for {person(decision.target, speaker)}?"
 
 
+def listed(items: tuple[str, ...] | list[str]) -> str:
+    """"the apple, the book and the cup"."""
+    named = [f"the {item}" for item in items]
+    return named[0] if len(named) == 1 else ", ".join(named[:-1]) + " and " + named[-1]
+
+
 def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker: str,
           request: RequestState | None) -> str:
+    """What the agent says; a dropped question and an object that is not there are said first."""
+    notes = []
+    if decision.dropped:
+        notes.append(f"OK, not {' or '.join(f'the {item}' for item in decision.dropped)} then.")
+    if decision.missing is not None:
+        notes.append(not_here(decision.missing, speaker))
+    said = _reply(decision, u, outcome, speaker, request)
+    return " ".join(notes + [said]) if said else " ".join(notes)
+
+
+def not_here(missing: Missing, speaker: str) -> str:
+    if missing.holder is not None:
+        return f"There is no {missing.words} on the table: I gave it to {person(missing.holder, speaker)}."
+    return f"There is no {missing.words} on the table."
+
+
+def _reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker: str,
+           request: RequestState | None) -> str:
     action = decision.action
-    pending = request.offered if request else ()
+    if action is Action.PROPOSE and decision.missing is not None:
+        return f"The closest by use is the {decision.item}: shall I hand it to {person(decision.target, speaker)}?"
     if action in {Action.PROPOSE, Action.ASK_CHOICE}:
         return question(decision, speaker)
+    if action is Action.NOT_HERE:
+        return "Nothing else here does the same job. What else can I get you?"
+    if action is Action.PROPOSE_PLAN:
+        return f"Shall I hand {_plan(decision, speaker, ' and then ')}?"
+    if action is Action.ANSWER:
+        again = _open_question(request, speaker)
+        if decision.items:  # "where is the remote?": there, and offered
+            again = f"Shall I hand it to {person(decision.target, speaker)}?"
+        return " ".join(part for part in (answer(decision.answer, speaker), again) if part)
+    if action is Action.UNDO:
+        return (f"OK, I took the {decision.item} back from {person(decision.target, speaker)}: "
+                f"it is on the table again.")
     if action is Action.HAND_OVER:
         to = person(decision.target, speaker)
         if outcome is not None and not outcome.success:
             return f"I tried to hand the {decision.item} to {to}, but it failed ({outcome.detail})."
         done = f"Here you are: I handed the {decision.item} to {to}."
+        if decision.plan:
+            done = f"Here you are: I handed {_plan(decision, speaker, ' and ')}."
+        if decision.passed_from is not None:
+            done = f"OK: I took the {decision.item} from {person(decision.passed_from, speaker)} and handed it to {to}."
         return f"{done} ({outcome.detail})" if outcome is not None and outcome.detail else done
     if action is Action.NOTHING_FITS:
         to = person(decision.target, speaker)
@@ -44,8 +86,88 @@ def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker
         return "There is nothing to confirm yet. What would you like?"
     if action in COMMAND_REPLIES:
         return COMMAND_REPLIES[action](decision, outcome, speaker)
-    again = f" {question(Decision(Action.PROPOSE if len(pending) == 1 else Action.ASK_CHOICE, pending, request.target), speaker)}" if pending else " What would you like?"
-    return f"Sorry, {u.reason or 'I did not understand that'}.{again}"
+    again = _open_question(request, speaker) or "What would you like?"
+    return f"Sorry, {u.reason or 'I did not understand that'}. {again}"
+
+
+def _open_question(request: RequestState | None, speaker: str) -> str:
+    """The question still open, asked again ("" when none is)."""
+    pending = request.offered if request else ()
+    if not pending:
+        return ""
+    return question(Decision(Action.PROPOSE if len(pending) == 1 else Action.ASK_CHOICE, pending, request.target),
+                    speaker)
+
+
+def _plan(decision: Decision, speaker: str, joint: str) -> str:
+    return joint.join(f"the {d.item} to {person(d.to, speaker)}" for d in decision.plan)
+
+
+# -- dialogue acts answered from the world ------------------------------------------------------
+CAPABILITIES = ("I hand over the objects on this table, to you or to anyone at it. Tell me what you need, "
+                "by name or by what it is for (\"I'm thirsty\", \"something to read for Furong\"), and I'll "
+                "suggest something; answer yes or no. You can also ask what is on the table, who got what, "
+                "or tell me to take something back.")
+
+
+def answer(a: Answer, speaker: str) -> str:
+    world = a.world
+    if a.act is Act.GREETING:
+        return f"Hello {speaker}! What can I get you?"
+    if a.act is Act.THANKS:
+        return "You're welcome!"
+    if a.act is Act.GOODBYE:
+        return "Goodbye! Call me whenever you need something."
+    if a.act is Act.CAPABILITIES:
+        return CAPABILITIES
+    if a.act is Act.OUT_OF_SCOPE:
+        return ("Sorry, I can't do that: I can only hand over the objects on this table "
+                "(or grasp, give and put them down when you tell me to).")
+    if a.act is Act.ASK_TABLE:
+        table = f"On the table: {listed(world.table)}." if world.table else "The table is empty now."
+        return table + (f" I'm holding the {world.held}." if world.held else "")
+    if a.act is Act.ASK_PEOPLE:
+        others = [p for p in a.people if p != speaker]
+        return f"At the table: you ({speaker})" + (f" and {', '.join(others)}." if others else ", nobody else.")
+    if a.act is Act.ASK_HISTORY:
+        return _history(a, speaker)
+    if a.act is Act.UNDO:
+        return "There is nothing to take back: I haven't handed anything over yet."
+    return _where(a, speaker)
+
+
+def _history(a: Answer, speaker: str) -> str:
+    world = a.world
+    if a.people:
+        parts = []
+        for who in a.people:
+            got = world.received(who)
+            name = "You have" if who == speaker else f"{who} has"
+            parts.append(f"{name} {listed(got)}." if got else
+                         f"{'You have' if who == speaker else who + ' has'} not received anything yet.")
+        return " ".join(parts)
+    if world.last is None:
+        return "I haven't handed anything over yet."
+    last = world.last
+    done = f"I just handed the {last.item} to {person(last.to, speaker)}."
+    if len(world.deliveries) > 1:
+        done += " So far: " + ", ".join(f"the {d.item} to {person(d.to, speaker)}" for d in world.deliveries) + "."
+    return done
+
+
+def _where(a: Answer, speaker: str) -> str:
+    world = a.world
+    if a.item is None:
+        return f"I don't see {a.asked or 'that'} on the table."
+    if a.item in world.table:
+        near = f", nearest to {person(a.near, speaker)}" if a.near else ""
+        return f"The {a.item} is on the table{near}."
+    if world.held == a.item:
+        return f"I'm holding the {a.item}."
+    holder = world.holder(a.item)
+    if holder is not None:
+        return f"I gave the {a.item} to {person(holder, speaker)}."
+    return f"There is no {a.item} on the table."
 
 
 # -- direct commands ----------------------------------------------------------------------------

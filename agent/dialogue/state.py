@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from agent.dialogue.world import Delivery
 from grounding.fusion import Evidence
 from grounding.ranking import Query
 
@@ -16,6 +17,7 @@ class RequestState:
     offers: int = 0                          # proposals and choice questions made so far
     asked_choice: bool = False
     pointed: Evidence | None = None          # the latest pointing gesture about this request
+    plan: tuple[Delivery, ...] = ()          # several hand-overs asked for at once, awaiting one yes
 
     def with_query(self, query: Query) -> "RequestState":
         return replace(self, queries=self.queries + (query,))

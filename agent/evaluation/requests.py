@@ -23,7 +23,8 @@ from grounding.object_index import object_index
 from grounding.ranking import Ranking, baseline_scores, catalog_evidence
 from grounding.store import write_atomic
 from nlu import Understanding, understand
-from nlu.parse import parse
+from nlu.parse import AHEAD_BATCH, parse, parse_ahead
+from nlu.understand import clean
 
 MAX_KEYWORDS = 3
 
@@ -84,10 +85,13 @@ def analyse(cases: list[EvalCase], words: WordModel | None = None,
     evidence computed, in large batches."""
     task = progress.add_task("understanding", total=len(cases)) if progress else None
     understood = []
-    for case in cases:
-        understood.append(understand(case.text, case.users, case.speaker, words))
-        if progress:
-            progress.advance(task)
+    for start in range(0, len(cases), AHEAD_BATCH):
+        batch = cases[start:start + AHEAD_BATCH]
+        parse_ahead([clean(case.text) for case in batch])
+        for case in batch:
+            understood.append(understand(case.text, case.users, case.speaker, words))
+            if progress:
+                progress.advance(task)
     queries = [query_of(u) for u in understood]
     prefetch([t for q in queries for t in (q.sentence, q.phrase or q.sentence, *q.words)])
     task = progress.add_task("ranking", total=len(cases)) if progress else None

@@ -24,6 +24,8 @@ A turn may come with a pointing gesture by the speaker: `point_at: ITEM` or `poi
                 stop, refuse)
     says        a case-insensitive substring of the agent's reply
     holds       an item: the robot holds it after the turn; null: its hand is empty
+    act         the dialogue act understood (greeting, thanks, goodbye, capabilities, ask_table,
+                ask_where, ask_people, ask_history, undo, decline, out_of_scope, request)
 
 A dialogue with `sim: true` runs on the SAPIEN simulation (agent.robots.simulated.SimRobot) instead of
 the text-only robot: one simulator per set of users, restarted on each dialogue's scene.
@@ -53,6 +55,7 @@ from agent.evaluation.cases import (
 )
 from agent.evaluation.sweep import sweep
 from agent.robots.simulated import SimRobot, SimUnavailable
+from nlu.understanding import Act
 from grounding.catalog import load_catalog
 from grounding.store import read_yaml
 from grounding.view import GestureSpec
@@ -60,7 +63,7 @@ from grounding.view import GestureSpec
 DIALOGUE_KEYS = {"name", "scene", "users", "speaker", "turns", "known_failure", "choice_gap", "sim"}
 GESTURE_KEYS = {"point_at", "point_to", "noise_deg"}
 TURN_KEYS = {"user", "expect"} | GESTURE_KEYS
-EXPECT_KEYS = {"proposes", "to", "asks", "offers", "hands_over", "action", "says", "holds"}
+EXPECT_KEYS = {"proposes", "to", "asks", "offers", "hands_over", "action", "says", "holds", "act"}
 EMPTY_HAND = ""  # Expect.holds for `holds: null`
 SUFFIXES = (".yaml", ".yml")
 
@@ -87,6 +90,7 @@ class Expect:
     action: Action | None = None
     says: str | None = None
     holds: str | None = None          # an item, EMPTY_HAND, or None: not checked
+    act: Act | None = None
 
 
 @dataclass(frozen=True)
@@ -195,6 +199,12 @@ def _expect(raw, where: str, scene: tuple[str, ...], users: tuple[str, ...]) -> 
         if not isinstance(raw["says"], str) or not raw["says"].strip():
             raise InputError(f"{where}: 'says' must be a non-empty string")
         values["says"] = raw["says"]
+    if "act" in raw:
+        try:
+            values["act"] = Act(str(raw["act"]).strip().lower())
+        except ValueError:
+            raise InputError(f"{where}: unknown act {raw['act']!r}; known: "
+                             f"{', '.join(a.value for a in Act)}") from None
     if "holds" in raw:
         values["holds"] = EMPTY_HAND if raw["holds"] is None else _items(raw["holds"], where, "holds", scene)[0]
     return Expect(**values)
@@ -312,6 +322,8 @@ def mismatch(expect: Expect, turn: Turn, held: str | None = None) -> str | None:
     if expect.offers is not None and not (d.action is Action.ASK_CHOICE
                                           and set(d.items) == set(expect.offers)):
         return f"expected the choice {' or '.join(expect.offers)}, got {got}"
+    if expect.act is not None and turn.understanding.act is not expect.act:
+        return f"expected the act {expect.act.value}, understood {turn.understanding.act.value} ({got})"
     if expect.action is not None and d.action is not expect.action:
         return f"expected {expect.action.value}, got {got}"
     if expect.to is not None and d.target != expect.to:

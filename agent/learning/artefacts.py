@@ -29,7 +29,8 @@ from grounding import object_index as object_index_module
 from grounding.catalog import CATALOG_PATH
 from grounding.ground import GroundingModel
 from grounding.ranking import FEATURES
-from grounding.store import CORPORA_DIR, cache_dir, code_digest, write_atomic
+from grounding.store import CORPORA_DIR, cache_dir, code_digest, seal, unseal, write_atomic
+from nlu import acts
 from nlu import model as nlu_model
 from nlu import references, understand
 from nlu.corpus import load_training
@@ -152,10 +153,37 @@ def attribute_model() -> attributes.WordModel:
     return model
 
 
-def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
-    """`handover train`: rebuild everything, with progress bars."""
+def _act_fingerprint() -> str:
+    return _digest(nlu_model.fingerprint(), (acts.ACTS_CORPUS,), (acts,))
+
+
+def _read_acts(path: Path) -> acts.ActModel | None:
+    try:
+        return unseal(path.read_bytes(), acts.ActModel)
+    except FileNotFoundError:
+        return None
+
+
+@lru_cache(maxsize=1)
+def act_model() -> acts.ActModel:
+    """The dialogue-act classifier (nlu/acts.py), trained on corpora/train/acts.yaml."""
+    path = cache_dir() / "acts.pkl"
+    fingerprint = _act_fingerprint()
+    model = _read_acts(path)
+    if model is None or model.fingerprint != fingerprint:
+        log.warning("the dialogue-act classifier is %s; training it now",
+                    "missing" if not path.exists() else "out of date or unreadable")
+        model = acts.train(fingerprint)
+        write_atomic(path, seal(model))
+    else:
+        log.info("dialogue-act classifier from %s", path)
+    return model
+
+
+def train_all(jobs: int = 1) -> tuple[nlu_model.NluModel, RankerModel]:
+    """`handover train`: rebuild everything, with progress bars (the CRF grid on `jobs` processes)."""
     with Progress() as progress:
-        nlu = nlu_model.train(progress)
+        nlu = nlu_model.train(progress, jobs=jobs)
         nlu_model.save(nlu)
         nlu_model.load.cache_clear()
         model = build_ranker(progress)
@@ -163,20 +191,23 @@ def train_all() -> tuple[nlu_model.NluModel, RankerModel]:
         ranker.cache_clear()
         write_atomic(cache_dir() / "attributes.pkl", attributes.dumps(build_attributes(model.weights, progress)))
         attribute_model.cache_clear()
+        write_atomic(cache_dir() / "acts.pkl", seal(acts.train(_act_fingerprint())))
+        act_model.cache_clear()
         trained.cache_clear()
     return nlu, model
 
 
 def _policy_fingerprint() -> str:
     # the simulated dialogues' outcomes also hang on how the manager decides and grounds
-    return _digest(_attribute_fingerprint(), (FIT_EPISODES,),
+    return _digest(_attribute_fingerprint() + _act_fingerprint(), (FIT_EPISODES,),
                    (fitting, simulated_user, manager, understand, ground))
 
 
 @lru_cache(maxsize=1)
-def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]]:
-    """The ranker's policy with its choice-question gap calibrated on the simulated dialogues,
-    and the trade-off (mean proposals, question rate) over the gaps tried."""
+def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]]:
+    """The ranker's policy with its choice-question gap calibrated on the simulated dialogues
+    (on `jobs` workers when it must be), and the trade-off (mean proposals, question rate) over
+    the gaps tried."""
     path = cache_dir() / "policy.json"
     fingerprint = _policy_fingerprint()
     try:
@@ -189,11 +220,9 @@ def dialogue_calibration() -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]
     state = "missing" if not path.exists() else "out of date or unreadable"
     log.warning("the choice-question gap is %s; calibrating it on simulated dialogues", state)
     model = ranker()
-    learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy)
+    learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy, act_model())
     with Progress(transient=True) as progress:
-        task = progress.add_task("calibrating the choice gap", total=len(fitting.EPISODE_GAPS))
-        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), learned,
-                                                  lambda: progress.advance(task))
+        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
     policy = replace(model.policy, choice_gap=gap)
     record = {"fingerprint": fingerprint, "policy": policy.__dict__,
               "trade_off": [[t.gap, t.mean_proposals, t.question_rate] for t in table]}
@@ -209,4 +238,4 @@ def dialogue_policy() -> Policy:
 def trained() -> Learned:
     """Everything the dialogue manager is given, built or loaded from the cache."""
     model = ranker()
-    return Learned(GroundingModel(model.weights, attribute_model()), dialogue_policy())
+    return Learned(GroundingModel(model.weights, attribute_model()), dialogue_policy(), act_model())

@@ -8,6 +8,7 @@ requests; the choice-question gap from simulated dialogues (corpora/episodes/dev
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from sklearn.linear_model import LogisticRegression
@@ -16,8 +17,10 @@ from sklearn.model_selection import GroupKFold
 from agent.dialogue.manager import Learned
 from agent.evaluation.requests import Analysis, score
 from agent.evaluation.simulated_user import run_episode, summarise
+from agent.evaluation.sweep import each, grounding_caches, sweep
 from grounding.ground import GroundingModel
 from grounding.ranking import standardise
+from nlu import model as nlu_model
 
 MAX_PAIRS_PER_CASE = 40
 # A choice question is worth asking when it saves a wrong first proposal about one time in
@@ -74,14 +77,17 @@ class DialogueTradeOff:
 EPISODE_GAPS = tuple(round(g, 2) for g in np.linspace(0.0, 1.0, 11))
 
 
-def calibrate_choice_gap(episodes, learned: Learned, advance=lambda: None) -> tuple[float, list[DialogueTradeOff]]:
+def calibrate_choice_gap(episodes, learned: Learned, progress=None, jobs: int = 1,
+                         backend: str = "loky") -> tuple[float, list[DialogueTradeOff]]:
     """The gap from simulated dialogues, where each person wants one particular object (the
     labelled requests accept any suitable one, so there a question rarely pays), each question
-    costing QUESTION_COST proposals."""
+    costing QUESTION_COST proposals. Every (gap, episode) is one case of the sweep."""
+    cases = [(gap, episode) for gap in EPISODE_GAPS for episode in episodes]
+    work = partial(each, partial(_episode_at, learned), description="calibrating the choice gap")
+    outcomes = list(sweep(work, cases, jobs, backend, progress, warm=_models_on_disk))
     table = []
-    for gap in EPISODE_GAPS:
-        summary = summarise([run_episode(e, learned.with_choice_gap(gap)) for e in episodes])
-        advance()
+    for i, gap in enumerate(EPISODE_GAPS):
+        summary = summarise(outcomes[i * len(episodes):(i + 1) * len(episodes)])
         table.append(DialogueTradeOff(gap, summary.mean_proposals, summary.mean_questions))
     # widen the gap while each step's extra questions pay for themselves in proposals saved:
     # stopping at the first step that does not keeps the choice clear of the noisy flat tail
@@ -92,6 +98,17 @@ def calibrate_choice_gap(episodes, learned: Learned, advance=lambda: None) -> tu
             break
         chosen = wider
     return chosen.gap, table
+
+
+def _episode_at(learned: Learned, case):
+    gap, episode = case
+    return run_episode(episode, learned.with_choice_gap(gap))
+
+
+def _models_on_disk() -> None:
+    """What calibration's workers read from the cache beyond the Learned they are given."""
+    grounding_caches()
+    nlu_model.load()
 
 
 def nothing_fits_floor(analyses: list[Analysis], weights: np.ndarray) -> float:

@@ -1,0 +1,78 @@
+"""Misspelt object words ("bananna", "sissors", "ornage"), read against the catalog's names and
+aliases.
+
+An item word is corrected only when it is no word the agent knows (the catalog's names, aliases
+and knowledge, the training corpus's words, GloVe's 400,000 words: "class" is no misspelt "glass")
+and one object word is within one edit of it (two for long words), counting a swap of two
+neighbouring letters as one edit (rapidfuzz's optimal string alignment distance). Only unknown
+item words are looked up, in a few hundred words.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from functools import lru_cache
+
+from rapidfuzz import process
+from rapidfuzz.distance import OSA
+
+from grounding.catalog import load_catalog
+from grounding.embeddings import word_vectors
+from nlu.model import NluModel
+from nlu.understanding import ItemWords, Understanding
+
+MIN_LENGTH = 5        # shorter words are one edit from too many others ("cap", "cup")
+LONG_WORD = 9         # from this length two edits are still a misspelling
+
+
+@dataclass(frozen=True)
+class Vocabulary:
+    object_words: frozenset[str]   # what a misspelt word may be read as
+    known: frozenset[str]          # the catalog's and the request corpus's words
+
+    def spelt_right(self, word: str) -> bool:
+        return word in self.known or word in word_vectors().row
+
+
+@lru_cache(maxsize=1)
+def _catalog_words() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
+    """The words of the catalog's names and aliases, of its hypernyms, and of its knowledge."""
+    labels, hypernyms, knowledge = set(), set(), set()
+    for item in load_catalog().items:
+        for label in (item.name, *item.aliases):
+            labels.update(label.lower().split())
+        for hypernym in item.hypernyms:
+            hypernyms.update(hypernym.lower().split())
+        for phrase in (*item.uses, *item.needs, item.description):
+            knowledge.update(w.strip(".,'").lower() for w in phrase.split())
+    return frozenset(labels), frozenset(hypernyms), frozenset(knowledge)
+
+
+@lru_cache(maxsize=2)  # a manager per session: the corpus's words are gathered once
+def vocabulary(model: NluModel) -> Vocabulary:
+    """The catalog's words, and the words of the request corpus the utterance classifier saw."""
+    labels, hypernyms, knowledge = _catalog_words()
+    corpus = {name[2:] for name in model.intent.named_steps["dictvectorizer"].vocabulary_ if name.startswith("w:")}
+    return Vocabulary(labels, labels | hypernyms | knowledge | corpus)
+
+
+def corrected(u: Understanding, vocabulary: Vocabulary) -> Understanding:
+    """The understanding with misspelt item words read as the object words they are closest to."""
+    fixes = {w: _closest(w, vocabulary) for w in u.item.words}
+    fixes = {w: fix for w, fix in fixes.items() if fix is not None}
+    if not fixes:
+        return u
+    item = u.item
+    phrase = " ".join(fixes.get(w, w) for w in item.phrase.split())
+    return replace(u, item=ItemWords(tuple(fixes.get(w, w) for w in item.words),
+                                     tuple(fixes.get(w, w) for w in item.lemmas), phrase,
+                                     fixes.get(item.head, item.head), item.verb))
+
+
+def _closest(word: str, vocabulary: Vocabulary) -> str | None:
+    if len(word) < MIN_LENGTH or not word.isalpha() or vocabulary.spelt_right(word):
+        return None
+    allowed = 2 if len(word) >= LONG_WORD else 1
+    close = process.extract(word, vocabulary.object_words, scorer=OSA.distance, score_cutoff=allowed, limit=2)
+    if not close or len(close) > 1 and close[1][1] == close[0][1]:
+        return None  # nothing close, or two words equally close: no guess
+    return close[0][0]

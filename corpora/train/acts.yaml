@@ -1,0 +1,692 @@
+# Dialogue acts beyond request and feedback (issue 14), for TRAINING the act classifier
+# (nlu/acts.py). Written by hand for this project, as people talk to a robot at a table: casual,
+# polite, clipped, with and without punctuation. Nothing here is copied from corpora/held_out/ or
+# corpora/dialogues/ (the suites), nor from corpora/tools/dev_pool.yaml.
+# Every sentence of corpora/train/{requests,feedback,commands}.jsonl is also a training sentence:
+# act `request` (it goes on to the request pipeline), except the never_mind feedback lines, which
+# are `decline` (they end the open request). The `request` lines below are contrast: requests
+# that open with a greeting or a thanks, or ask for a thing as a question.
+
+greeting:
+  - hello robot
+  - hi, good to see you
+  - hey there
+  - hi hi
+  - good morning to you
+  - hello, I've just arrived
+  - hey, how are things?
+  - hi, how have you been?
+  - well hello
+  - oh hello there
+  - hello, is this the robot?
+  - hey buddy
+  - hi, I'm home
+  - afternoon!
+  - hello, how's everything?
+  - hello
+  - hello there
+  - hi
+  - hi!
+  - hi robot
+  - hiya
+  - hey
+  - hey!
+  - hey you
+  - hey robot, how are you?
+  - hello, how are you doing?
+  - good afternoon
+  - good evening, robot
+  - morning!
+  - morning robot
+  - howdy
+  - yo
+  - greetings
+  - hello, nice to meet you
+  - nice to meet you
+  - hi, how's it going?
+  - how are you?
+  - how are you today?
+  - how's your day been?
+  - hello again
+  - hi again, it's me
+  - hey, I'm back
+  - good to see you
+  - hello, anyone there?
+  - hi there, robot friend
+  - oh hi
+  - hey hey
+  - hi, good day to you
+  - g'day
+  - hello hello
+  - hey, what's up?
+  - what's up robot
+  - hi, I'm here
+  - evening!
+  - top of the morning to you
+
+thanks:
+  - thanks a lot for that
+  - thank you so much, robot
+  - cheers for that
+  - cheers, much appreciated
+  - great, thank you
+  - that's perfect, cheers
+  - thank you, you're very kind
+  - thanks, lovely
+  - excellent, thanks
+  - super, thank you
+  - thanks, that's great
+  - ta, robot
+  - fantastic, thanks so much
+  - ooh thanks
+  - merci
+  - thanks
+  - thank you
+  - thank you!
+  - thank you very much
+  - thanks so much
+  - many thanks
+  - thanks, robot
+  - thank you, that's perfect
+  - thanks, that's exactly what I needed
+  - that's great, thanks
+  - perfect, thank you
+  - great, cheers
+  - cheers
+  - cheers robot
+  - ta
+  - ta very much
+  - thanks a bunch
+  - thanks a million
+  - much appreciated
+  - I appreciate it
+  - I really appreciate that
+  - that was helpful, thank you
+  - you're a star, thanks
+  - lovely, thank you
+  - brilliant, thanks
+  - awesome, thanks a ton
+  - nice one, thanks
+  - thank you kindly
+  - thanks for your help
+  - thanks for the help
+  - thanks for that
+  - good job, thanks
+  - well done robot
+  - that's very kind of you
+  - you're so helpful
+  - wonderful, thank you so much
+  - great job
+  - thx
+  - thanks!! that's great
+  - oh thank you, it's just right
+
+goodbye:
+  - bye then
+  - bye robot
+  - okay, goodbye for now
+  - I'm going home now, bye
+  - that's all for now, see you
+  - bye, have a good evening
+  - see you around
+  - I'm off, thanks, bye
+  - catch you tomorrow
+  - goodbye and thanks
+  - ok, I'm leaving now
+  - that will be all, bye
+  - see you next time
+  - we're finished, goodbye
+  - good night, see you tomorrow
+  - bye
+  - bye bye
+  - goodbye
+  - goodbye robot
+  - see you
+  - see ya
+  - see you soon
+  - see you tomorrow
+  - catch you later
+  - later!
+  - good night
+  - goodnight robot
+  - farewell
+  - I'm off now, bye
+  - I have to go now, goodbye
+  - I'm leaving, see you
+  - that's everything, bye
+  - that's it for now, goodbye
+  - we're done here, bye
+  - ok, I'm done, bye
+  - have a nice day
+  - have a good one
+  - take care
+  - talk to you later
+  - bye for now
+  - so long
+  - cheerio
+  - I'm heading out now
+  - I'll be going then
+  - that's all I needed, see you around
+  - time for me to go, bye
+  - gotta go
+  - I'm finished for today
+  - until next time
+  - okay bye
+  - night night
+  - see you next week
+  - we're all set, goodbye
+  - ciao
+  - ok, bye for today
+
+capabilities:
+  - what are you capable of?
+  - how can I use you?
+  - what's this thing for?
+  - what can you do for me?
+  - what do I say to get something?
+  - how do you work?
+  - can you help me? what do you do?
+  - tell me about yourself
+  - what services do you offer?
+  - I don't know what to ask, help
+  - what kind of help do you give?
+  - how should I talk to you?
+  - explain yourself, robot
+  - what are your abilities?
+  - how do I ask you for something?
+  - how am I supposed to use this?
+  - how do I get things from you?
+  - how does one talk to you?
+  - what's the right way to ask you?
+  - what are you able to do?
+  - what do you do?
+  - what can you help me with?
+  - what are you for?
+  - what are you good at?
+  - what kind of things can you do?
+  - how can you help me?
+  - how do I use you?
+  - how does this work?
+  - how do I talk to you?
+  - what should I say to you?
+  - what am I supposed to do?
+  - what can I ask you?
+  - what can I ask for?
+  - what sort of things can I ask?
+  - what are your skills?
+  - tell me what you can do
+  - explain what you do
+  - help
+  - help me, I don't know how this works
+  - I'm new here, how does this thing work?
+  - what are the rules?
+  - can you explain how to use you?
+  - who are you?
+  - what are you?
+  - are you a robot?
+  - what's your job?
+  - what is your purpose?
+  - what do you understand?
+  - what commands do you know?
+  - give me some examples of what to say
+  - how do I get you to do something?
+  - what is this robot for?
+  - do you understand English?
+  - can you talk?
+  - what's your name?
+  - so what exactly do you do?
+  - I don't get it, what do I do?
+  - show me what you can do
+
+ask_table:
+  - which things are left?
+  - what have you got for us?
+  - what's still there?
+  - what do you have left?
+  - which objects are there?
+  - what's lying there?
+  - what's left for Furong?
+  - what objects do you have?
+  - what's available now?
+  - what do you have on the table?
+  - anything still lying around on it?
+  - which objects are still lying there?
+  - what is on the table at the moment?
+  - tell me the objects you have left
+  - what remains on the table for us?
+  - what objects are on the table?
+  - what things do you have?
+  - what do you have?
+  - what is left?
+  - what is left for me?
+  - what remains?
+  - is anything left?
+  - is there anything left on the table?
+  - what's there?
+  - what can I choose from?
+  - what are my options?
+  - what options do I have?
+  - list the objects
+  - list everything on the table
+  - tell me what's on the table
+  - tell me what you have
+  - show me what you've got
+  - which objects can you see?
+  - what can you see?
+  - what do you see on the table?
+  - what's in front of you?
+  - what items are there?
+  - which things are still there?
+  - how many objects are on the table?
+  - what's on offer?
+  - what do we have here?
+  - what is there to pick from?
+  - can you tell me what is on the table?
+  - what's still available?
+  - what's on the table now that you handed things out?
+  - name the things on the table
+
+ask_where:
+  - where is the vase?
+  - where's the bowl?
+  - where did the orange go?
+  - where are the carrots?
+  - where is my mug?
+  - where can the book be?
+  - where exactly is the remote?
+  - where's my bag?
+  - do you know where my phone is?
+  - where is the laptop now?
+  - where is the cup?
+  - where's the mug
+  - where is the book?
+  - where are the scissors?
+  - where's my phone?
+  - where did you put the laptop?
+  - where is the banana on the table?
+  - where can I find the spoon?
+  - where is the apple?
+  - where's the remote control?
+  - where are the keys?
+  - where is my wallet?
+  - where did my umbrella go?
+  - where is the teddy bear?
+  - where's the clock?
+  - where are my headphones?
+  - do you know where the bottle is?
+  - can you tell me where the bowl is?
+  - where exactly is the keyboard?
+  - which side is the vase on?
+  - is the fork on the left or the right?
+  - where is the pizza?
+  - where's the frisbee?
+  - where did the cake go?
+  - where have you put my book?
+  - where are the oranges?
+  - where is the tie?
+  - where's the tennis racket?
+  - where is the toothbrush?
+  - whereabouts is the backpack?
+  - where is the ball?
+  - where's the kite?
+  - where is my coffee?
+  - where is the charger?
+  - where is the pen?
+  - where is the dog?
+  - where's the handbag gone?
+  - where is the mouse?
+  - where did you leave the sandwich?
+
+ask_people:
+  - who is around the table?
+  - who else is with us?
+  - who's there?
+  - who's at the table with me?
+  - is someone else here?
+  - who are the others?
+  - tell me who's around
+  - who is sitting with me?
+  - who's next to me?
+  - how many people are at the table?
+  - who is here?
+  - who's here?
+  - who is at the table?
+  - who else is at the table?
+  - who is with me?
+  - who am I?
+  - who is sitting here?
+  - who are the people here?
+  - how many people are here?
+  - is anyone else here?
+  - am I alone?
+  - who can you hand things to?
+  - who do you know here?
+  - who are you serving?
+  - who's sitting next to me?
+  - who is sitting across from me?
+  - who's around?
+  - is Furong here?
+  - is there someone else at the table?
+  - tell me who is here
+  - who else is there
+  - who is the other person?
+  - who's the other one at the table?
+  - who are we?
+  - do you know who I am?
+  - who is talking to you?
+  - who are the users?
+  - which people can you see?
+  - who's joined us?
+  - name the people at the table
+
+ask_history:
+  - what did I receive from you?
+  - what did you hand Furong?
+  - what has been handed over?
+  - which things did I get?
+  - what have I had so far?
+  - tell me what you gave Furong
+  - what was handed to me?
+  - what have you given out so far?
+  - who has what now?
+  - what did I get?
+  - what did you give me?
+  - what have you been doing?
+  - what was that you just did?
+  - what did I get from you?
+  - what have you handed me so far?
+  - what have you given me?
+  - what did you hand me?
+  - what happened?
+  - what was the last thing you did?
+  - what did you give Furong?
+  - what has Furong got?
+  - what did Furong get?
+  - what did she get?
+  - what did he get?
+  - what have you handed over so far?
+  - what have you handed out?
+  - what have you given away?
+  - who got what?
+  - who got the last thing?
+  - what did you pass to Furong?
+  - what did I receive?
+  - what does Furong have now?
+  - what do I have now?
+  - what have I received so far?
+  - tell me what you handed over
+  - what was the last thing I got?
+  - what did you just give me?
+  - who did you give it to?
+  - who has the book now?
+  - who did you hand the cup to?
+  - have you given me anything?
+  - did Furong get anything?
+  - what have we had so far?
+  - what did you give everyone?
+  - remind me what I've had
+  - what did you last hand over?
+  - what have you done so far?
+  - how many things have you handed over?
+  - did you give me something already?
+  - what's been handed over?
+
+undo:
+  - take that back please
+  - can you undo that?
+  - put that back
+  - bring it back to the table
+  - undo the last thing
+  - please take this away again
+  - take it back off me
+  - I want to give it back
+  - I didn't mean that, undo
+  - put it back down on the table
+  - you can have it back
+  - undo the last handover
+  - give me nothing, take it back
+  - please undo
+  - no, take that back
+  - take it back
+  - could you take that back, please
+  - kindly take it back
+  - take that back
+  - undo
+  - undo that
+  - undo that, please
+  - undo the last one
+  - can you take it back?
+  - put it back
+  - put that back on the table
+  - put it back where it was
+  - put the last one back
+  - take back the last thing
+  - I don't want it, take it back
+  - I didn't want that, please take it away
+  - take it away
+  - sorry, take it back
+  - that was a mistake, undo it
+  - reverse that
+  - oops, undo
+  - go back one step
+  - I changed my mind about that one, take it back
+  - can you put it back on the table?
+  - return it to the table
+  - give it back to the table
+  - no, I don't want this one anymore, put it back
+  - please return that to the table
+  - cancel the last handover
+  - undo the handover
+  - take the cup back
+  - take the book back please
+  - take back the apple
+  - put the bottle back on the table
+  - I shouldn't have asked for it, put it back
+  - could you take this back?
+  - I'm done with it, take it back
+  - revert that
+  - scratch that last one, put it back
+  - I'll give it back to you
+
+decline:
+  - no, I don't need anything right now
+  - nothing for now
+  - I'm okay, thanks
+  - no, that's fine, I'm good
+  - I don't need anything else
+  - no, nothing, thanks
+  - I'm fine as I am
+  - forget it, I'm good
+  - no need, I'm fine
+  - actually, I'm all good
+  - I don't want anything anymore
+  - leave it, I'm fine
+  - nah, I'm good
+  - nope, nothing for me
+  - let's skip it, I'm fine
+  - no thank you, I'm fine
+  - nothing for me, thanks
+  - nothing, I'm good
+  - I'm good, thanks
+  - I'm fine, thank you
+  - I don't need anything
+  - I don't want anything
+  - I don't want anything after all
+  - no, I'm okay without it
+  - actually I don't need anything right now
+  - let's leave it
+  - forget about it, I'm fine
+  - never mind, I don't need it
+  - it doesn't matter
+  - I'll pass
+  - no, nothing else
+  - nothing else, thanks
+  - that's okay, I don't need one
+  - I'm all right, no need
+  - I'll do without
+  - I'll manage without it
+  - maybe later
+  - not now, thanks
+  - not right now
+  - no, I'm set
+  - I'm alright for now
+  - no, I'll get it myself
+  - I'll get something later
+  - let's drop it
+  - drop it
+  - stop offering, I don't want anything
+  - no, nothing at all
+  - I've got everything I need
+  - I have what I need
+  - never mind, I'm not hungry anymore
+  - actually forget it, I'm okay
+
+out_of_scope:
+  - can you fly?
+  - please cook us lunch
+  - drive me to the airport
+  - clean the windows
+  - hoover the carpet
+  - go and buy some groceries
+  - fix the leaking tap
+  - what's the score in the match?
+  - book me a flight to Paris
+  - can you climb a tree?
+  - build me a house
+  - make a cup of tea in the kitchen and bring it up
+  - sweep the floor
+  - rearrange the furniture
+  - wash my car
+  - can you cook dinner?
+  - could you cook me some pasta
+  - please bake a cake for tonight
+  - cook me a three-course meal
+  - make me breakfast in the kitchen
+  - iron my shirt
+  - take out the rubbish
+  - drive to the shop and get some bread
+  - empty the dishwasher
+  - can you swim?
+  - change the baby's nappy
+  - can you drive me to work?
+  - drive the car round
+  - order a pizza online
+  - reserve a table at a restaurant
+  - turn on the lights
+  - switch off the lights
+  - open the window
+  - close the door
+  - vacuum the floor
+  - clean the kitchen
+  - wash the dishes
+  - do the laundry
+  - fly to the moon
+  - go to the supermarket and buy milk
+  - go upstairs and fetch my slippers
+  - fetch the newspaper from outside
+  - water the plants in the garden
+  - fix my car
+  - repair the washing machine
+  - tell me a joke
+  - sing me a song
+  - dance for me
+  - do my homework
+  - write my essay for me
+  - solve this maths problem
+  - what's the capital of France?
+  - who won the football last night?
+  - read me the news
+  - send an email to my boss
+  - set an alarm for seven
+  - remind me to call Sam at five
+  - translate this into Spanish
+  - paint the wall
+  - mow the lawn
+  - can you tidy my bedroom?
+  - climb the stairs
+  - go outside and get the post
+  - give me a massage
+  - cut my hair
+  - make the bed
+  - can you jump?
+  - run around the room
+  - tie my shoelaces
+  - pay my bills
+  - lock the front door
+  - take a photo of me
+  - knit me a scarf
+
+# Contrast: these ARE requests (or feedback) and go on as today.
+request:
+  - hi, could you pass me the mug
+  - hello, I'm thirsty
+  - hey robot, I need something to write with
+  - good morning, can I have an apple?
+  - hi there, I'd like something to read
+  - thanks, and now I'd like the bowl
+  - thank you, could you also give me a spoon?
+  - cheers, now something for Furong please
+  - hello, I'm really hungry
+  - hey, can you hand me the scissors?
+  - what do you have to drink?
+  - is there anything to eat?
+  - do you have something sweet?
+  - do you have a pen?
+  - what can I drink?
+  - where can I get something to eat?
+  - what could I use to cut this paper?
+  - which one is good for the rain?
+  - I'm cold, what do you suggest?
+  - can you give me something to play with?
+  - hello, I'm bored
+  - hi, it's pouring outside
+  - thanks! I'm also a bit peckish
+  - good evening, may I have a glass of wine?
+  - could you help me? I need a book
+  - help me, I'm starving
+  - I need help, I have to call my mum
+  - can you help me find something to eat?
+  - please help, I want to listen to music
+  - pass me a pen
+  - hand me the stapler, please
+  - give me a towel
+  - can I have a plate?
+  - I need a hammer
+  - could you give me the charger
+  - get me a blanket, please
+  - bring me my slippers
+  - may I have a napkin?
+  - I'd like a pencil
+  - pass me the salt
+  - give Furong a pillow
+  - can you hand me a screwdriver?
+  - fetch me a glass of milk
+  - I want my keys
+  - could you pass the ruler
+  - give me the tape
+  - hand Furong the notepad
+  - can you get me a candle?
+  - I need a plaster for my finger
+  - my throat is so dry
+  - my hands are freezing
+  - my mouth feels like sandpaper
+  - my belly is empty
+  - my eyes keep closing
+  - my kids are bored out of their minds
+  - my flat is so quiet without a pet
+  - my phone battery died and I have to call home
+  - my hair is a mess
+  - my teeth feel dirty
+  - my legs need some exercise
+  - my little brother wants something to play with
+  - my meeting starts in five minutes
+  - my friend is coming over for cake
+  - my papers need cutting
+  - I'm shattered after the gym
+  - I'm knackered after that long walk
+  - I'm all done in after the match
+  - I'm off to a meeting and it's raining
+  - I'm finished with my homework and bored now
+  - I'm heading out for a run, something to drink first
+  - I'm good, but Furong is thirsty
+  - I'm fine, just a little cold

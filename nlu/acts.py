@@ -1,0 +1,123 @@
+"""The dialogue-act classifier (issue 14): greeting, thanks, ..., or a request that goes on to
+the request pipeline. A DictVectorizer + logistic regression over the parse understand() has
+already made, trained on corpora/train/acts.yaml and the request corpus, C chosen by
+cross-validation. Built and cached by agent/learning/artefacts.py (act_model)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import yaml
+from sklearn.feature_extraction import DictVectorizer
+from sklearn.linear_model import LogisticRegression
+from sklearn.metrics import f1_score
+from sklearn.model_selection import StratifiedKFold, cross_val_predict
+from sklearn.pipeline import Pipeline, make_pipeline
+from spacy.tokens import Doc
+
+from grounding.store import CORPORA_DIR
+from nlu.corpus import load_training
+from nlu.model import bag_of_words, object_words
+from nlu.parse import parse_many
+from nlu.understanding import Act
+
+ACTS_CORPUS = CORPORA_DIR / "train" / "acts.yaml"
+C_GRID = (1.0, 3.0, 10.0)
+# A request read as another act is lost, so requests keep at least 0.3 of their weight even
+# though they outnumber the other acts 40 to 1.
+REQUEST_WEIGHTS = (1.0, 0.3)
+CV_FOLDS = 5
+MIN_ACT_CONFIDENCE = 0.6  # below this the act is a guess: the utterance goes on as a request
+# ... and below this when the request pipeline found the words of a wanted item in it: two models
+# disagree, and a request lost costs more than an answer missed
+MIN_ACT_CONFIDENCE_OVER_ITEM = 0.8
+WH_TAGS = {"WP", "WRB", "WDT", "WP$"}
+
+
+@dataclass(frozen=True)
+class ActModel:
+    fingerprint: str
+    classifier: Pipeline
+    object_words: frozenset[str]
+    c: float
+    request_weight: float
+    cv_macro_f1: float
+
+
+def act_features(doc: Doc, words: frozenset[str]) -> dict[str, float]:
+    """The utterance classifiers' words and frame, with lemmas ("got" is "get"), the question
+    word, the subject and whether it names a catalog object."""
+    feats = bag_of_words(doc)
+    feats.update({f"l:{t.lemma_.lower()}": 1.0 for t in doc if t.is_alpha})
+    wh = next((t.lower_ for t in doc if t.tag_ in WH_TAGS), None)
+    if wh is not None:
+        feats[f"wh:{wh}"] = 1.0
+    subject = next((t for t in doc if t.dep_ in {"nsubj", "nsubjpass"}), None)
+    # who or what the sentence is about generalises beyond the words: "my tummy ..." is no command
+    feats[f"subj:{subject.lower_ if subject is not None else None}"] = 1.0
+    feats[f"subj_pos:{subject.pos_ if subject is not None else None}"] = 1.0
+    feats.update({f"root_tag:{t.tag_}": 1.0 for t in doc if t.dep_ == "ROOT"})
+    if any(t.lemma_.lower() in words or t.lower_ in words for t in doc):
+        feats["object_word"] = 1.0
+    return feats
+
+
+def training_set() -> tuple[list[str], list[str]]:
+    """(texts, acts): the hand-written act sentences, and every request-corpus sentence as a
+    request, "never mind" ones as a decline."""
+    texts, labels = [], []
+    for act, lines in yaml.safe_load(ACTS_CORPUS.read_text()).items():
+        Act(act)  # a typo in the corpus fails here, not at run time
+        texts += [str(line) for line in lines]
+        labels += [act] * len(lines)
+    for sentence in load_training():
+        texts.append(sentence.text)
+        labels.append(Act.DECLINE.value if sentence.intent == "never_mind" else Act.REQUEST.value)
+    return texts, labels
+
+
+def _classifier(c: float, request_weight: float, labels: list[str]) -> Pipeline:
+    weights = {label: request_weight if label == Act.REQUEST.value else 1.0 for label in set(labels)}
+    return make_pipeline(DictVectorizer(), LogisticRegression(C=c, max_iter=3000, class_weight=weights))
+
+
+def train(fingerprint: str) -> ActModel:
+    texts, labels = training_set()
+    words = object_words()
+    rows = [act_features(doc, words) for doc in parse_many(texts)]
+    folds = StratifiedKFold(CV_FOLDS, shuffle=True, random_state=0)
+    scores = {(c, w): f1_score(labels, cross_val_predict(_classifier(c, w, labels), rows, labels, cv=folds),
+                               average="macro")
+              for c in C_GRID for w in REQUEST_WEIGHTS}
+    (c, weight), cv_f1 = max(scores.items(), key=lambda kv: kv[1])
+    classifier = _classifier(c, weight, labels)
+    classifier.fit(rows, labels)
+    return ActModel(fingerprint, classifier, words, c, weight, float(cv_f1))
+
+
+def act_of(doc: Doc, model: ActModel, item: bool = False) -> Act:
+    """The utterance's act; a request when the classifier is unsure (surer still when `item`:
+    the tagger found a wanted item's words), and when any of its sentences is one ("Hi! Can I
+    have an apple?", "Where is my phone? I need it.")."""
+    floor = MIN_ACT_CONFIDENCE_OVER_ITEM if item else MIN_ACT_CONFIDENCE
+    sentences = list(doc.sents)
+    if len(sentences) == 1:
+        return _act(doc, model, floor)
+    acts = [_act(sentence.as_doc(), model, floor) for sentence in sentences]
+    return Act.REQUEST if Act.REQUEST in acts else acts[-1]
+
+
+def _act(doc: Doc, model: ActModel, floor: float) -> Act:
+    """Scored directly, as understand() scores its classifiers: sklearn's per-call validation
+    costs milliseconds."""
+    vectorizer, classifier = (step for _, step in model.classifier.steps)
+    known = [(vectorizer.vocabulary_[name], value)
+             for name, value in act_features(doc, model.object_words).items() if name in vectorizer.vocabulary_]
+    scores = classifier.intercept_.copy()
+    if known:
+        columns, values = zip(*known)
+        scores += classifier.coef_[:, list(columns)] @ np.array(values)
+    probabilities = np.exp(scores - scores.max())
+    probabilities /= probabilities.sum()
+    best = int(probabilities.argmax())
+    return Act(classifier.classes_[best]) if probabilities[best] >= floor else Act.REQUEST

@@ -1,0 +1,213 @@
+"""Issue 14, a real conversation: the dialogue-act classifier, the world the session keeps, a new
+request while a question is open, objects that are not on the table and misspellings. Real spaCy,
+real models, no mocks."""
+import json
+import re
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from agent.cli.chat import world_lines
+from agent.cli.main import main
+from agent.dialogue.decision import Action
+from agent.dialogue.world import Delivery, World
+from agent.evaluation.cases import InputError
+from agent.evaluation.suites import load_file
+from agent.learning import artefacts
+from agent.learning.artefacts import act_model, trained
+from nlu import acts, understand
+from nlu.parse import parse
+from nlu.understanding import Act
+
+PROJECT = Path(__file__).resolve().parent.parent
+SUITE = PROJECT / "corpora" / "dialogues" / "conversation.yaml"
+HELD_OUT = PROJECT / "corpora" / "held_out" / "conversation.yaml"
+
+
+def _manager(scene, users=("host", "Furong")):
+    return trained().manager(tuple(scene), tuple(users), users[0])
+
+
+# -- the act classifier ---------------------------------------------------------------------------
+def test_the_act_model_is_cached_with_its_fingerprint():
+    model = act_model()
+    assert model.fingerprint == artefacts._act_fingerprint()
+    assert (Path(artefacts.cache_dir()) / "acts.pkl").is_file()
+    assert model.cv_macro_f1 >= 0.8, model.cv_macro_f1  # cross-validated over the 12 acts
+
+
+@pytest.mark.parametrize("text, act", [
+    ("hi, robot, lovely to see you", Act.GREETING),
+    ("thanks ever so much", Act.THANKS),
+    ("I'm going now, goodbye everyone", Act.GOODBYE),
+    ("what sort of things are you able to do?", Act.CAPABILITIES),
+    ("which objects have you got on the table?", Act.ASK_TABLE),
+    ("where's the toothbrush?", Act.ASK_WHERE),
+    ("who else is sitting here?", Act.ASK_PEOPLE),
+    ("what did you hand to me?", Act.ASK_HISTORY),
+    ("please put that back on the table, I changed my mind", Act.UNDO),
+    ("no thanks, I'm all good", Act.DECLINE),
+    ("please wash the car for me", Act.OUT_OF_SCOPE),
+    ("I am thirsty", Act.REQUEST),
+    ("no, something sour", Act.REQUEST),
+    ("grasp the cup", Act.REQUEST),
+    ("hello, could I have the banana?", Act.REQUEST),
+])
+def test_understand_carries_the_act(text, act):
+    u = understand(text, ("host", "Furong"), "host", acts=act_model())
+    assert u.act is act, (text, u.act)
+
+
+def test_without_the_act_model_everything_is_a_request():
+    assert understand("hello there").act is Act.REQUEST
+
+
+def test_an_utterance_with_a_request_sentence_is_a_request():
+    assert acts.act_of(parse("Where is the cup? I need it now."), act_model()) is Act.REQUEST
+
+
+def test_the_act_is_cheap():
+    model, doc = act_model(), parse("what is left on the table for Furong?")
+    acts.act_of(doc, model)
+    started = time.perf_counter()
+    for _ in range(200):
+        acts.act_of(doc, model)
+    assert (time.perf_counter() - started) / 200 < 0.002
+
+
+def _tokens(text: str) -> frozenset[str]:
+    text = text.lower().replace("'s", " is").replace("n't", " not").replace("'m", " am")
+    return frozenset(w for w in re.findall(r"[a-z]+", text) if w not in {"a", "an", "the"})
+
+
+def test_no_suite_sentence_is_a_copy_of_an_act_training_sentence():
+    training = [_tokens(str(line)) for lines in yaml.safe_load(acts.ACTS_CORPUS.read_text()).values()
+                for line in lines]
+    said = [_tokens(str(turn["user"])) for path in (SUITE, HELD_OUT)
+            for dialogue in yaml.safe_load(path.read_text()) for turn in dialogue["turns"]]
+    copies = [(sorted(t), sorted(s)) for t in training for s in said
+              if t and s and len(t & s) / len(t | s) >= 0.8]
+    assert not copies, copies[:5]
+
+
+# -- the suites -------------------------------------------------------------------------------------
+def test_the_conversation_suite_covers_the_points():
+    dialogues = load_file(SUITE)
+    assert len(dialogues) >= 60
+    points = {d.name.split("-")[0] for d in dialogues}
+    assert {"p1", "p2", "p3", "p4", "p5"} <= points
+    acts_expected = {t.expect.act for d in dialogues for t in d.turns if t.expect.act is not None}
+    assert set(Act) - {Act.REQUEST} <= acts_expected
+
+
+def test_the_held_out_set_reads():
+    assert len(load_file(HELD_OUT)) == 37
+
+
+def test_an_unknown_act_is_refused(tmp_path):
+    path = tmp_path / "suite.yaml"
+    path.write_text("- name: a\n  scene: [cup, book]\n  turns:\n    - user: hi\n      expect: {act: wave}\n")
+    with pytest.raises(InputError, match="unknown act 'wave'"):
+        load_file(path)
+
+
+def test_parse_prints_the_act(capsys):
+    assert main(["parse", "--json", "good morning, robot"]) == 0
+    assert json.loads(capsys.readouterr().out)[0]["act"] == "greeting"
+
+
+# -- the world --------------------------------------------------------------------------------------
+def test_the_world_records_who_has_what():
+    world = World.of(("apple", "book", "cup"))
+    world = world.delivering("book", "host")
+    assert world.table == ("apple", "cup") and world.received("host") == ("book",)
+    world = world.delivering("book", "Furong")  # passed on
+    assert world.received("host") == () and world.holder("book") == "Furong"
+    world = world.undoing()
+    assert world.table == ("apple", "book", "cup") and world.deliveries == ()
+    world = world.grasping("cup").putting_down()
+    assert world.table == ("apple", "book", "cup") and world.held is None
+    assert World.of(("cup",)).delivering("cup", "host").last == Delivery("cup", "host")
+
+
+def test_a_delivered_object_leaves_the_candidates():
+    manager = _manager(("bottle", "cup", "book"))
+    assert manager.turn("I'm thirsty").decision.item in {"bottle", "cup"}
+    given = manager.turn("yes").decision.item
+    turn = manager.turn("I'm still thirsty")
+    assert given not in turn.ranking.items
+    assert given not in manager.session.world.table
+    assert world_lines(manager.session.world, ("host", "Furong"))[1] == f"host has: {given}"
+
+
+def test_undo_puts_it_back_and_pass_on_moves_it():
+    manager = _manager(("apple", "book", "cup"))
+    manager.turn("can I have the book?")
+    manager.turn("yes")
+    passed = manager.turn("actually, that one is for Furong")
+    assert passed.decision.action is Action.HAND_OVER and passed.decision.target == "Furong"
+    assert manager.session.world.received("Furong") == ("book",)
+    undone = manager.turn("take that back please")
+    assert undone.decision.action is Action.UNDO
+    assert "book" in manager.session.world.table and manager.session.world.deliveries == ()
+
+
+def test_questions_are_answered_from_the_world():
+    manager = _manager(("apple", "book", "cup"))
+    manager.turn("I want the apple")
+    manager.turn("yes")
+    table = manager.turn("which things are still on the table?")
+    assert table.understanding.act is Act.ASK_TABLE
+    assert "book" in table.reply and "apple" not in table.reply
+    history = manager.turn("what have you handed to me?")
+    assert "apple" in history.reply
+
+
+# -- a new request while a question is open; objects not on the table -------------------------------
+def test_a_new_request_drops_the_open_question():
+    learned = trained().with_choice_gap(10.0)
+    manager = learned.manager(("cat", "dog", "banana", "bottle"), ("host", "Furong"), "host")
+    asked = manager.turn("I'd like a pet")
+    assert asked.decision.action is Action.ASK_CHOICE
+    turn = manager.turn("actually I'm really thirsty")
+    assert turn.decision.item == "bottle" and turn.decision.dropped == asked.decision.items
+    assert turn.reply.startswith("OK, not the")
+
+
+def test_an_object_that_is_not_on_the_table_is_named():
+    turn = _manager(("apple", "orange", "book")).turn("could I have the banana please")
+    assert turn.decision.missing is not None and "no banana on the table" in turn.reply
+
+
+def test_an_object_on_the_table_is_not_missing_whatever_its_lemma():
+    turn = _manager(("scissors", "apple", "book")).turn("could you hand me the scissors?")
+    assert turn.decision.missing is None and turn.decision.item == "scissors"
+
+
+def test_a_thing_the_catalog_does_not_have_is_named():
+    turn = _manager(("scissors", "book", "cup")).turn("can you pass me a paintbrush?")
+    assert "no paintbrush" in turn.reply
+
+
+def test_several_requests_are_one_plan_confirmed_once():
+    manager = _manager(("apple", "banana", "book", "cup"))
+    proposed = manager.turn("the banana for me and the book for Furong")
+    assert proposed.decision.action is Action.PROPOSE_PLAN
+    assert [(d.item, d.to) for d in proposed.decision.plan] == [("banana", "host"), ("book", "Furong")]
+    corrected = manager.turn("no, the apple for me")
+    assert [(d.item, d.to) for d in corrected.decision.plan] == [("apple", "host"), ("book", "Furong")]
+    done = manager.turn("yes")
+    assert done.decision.action is Action.HAND_OVER and done.outcome.success
+    assert manager.session.world.received("host") == ("apple",)
+    assert manager.session.world.received("Furong") == ("book",)
+    assert manager.session.request is None
+
+
+def test_misspelt_object_words_are_read():
+    turn = _manager(("apple", "orange", "banana")).turn("can I have the ornage")
+    assert turn.decision.item == "orange"
+    assert "orange" in turn.understanding.item.words
+    kept = _manager(("book", "backpack", "cup")).turn("I've got so many books to carry to class")
+    assert "glass" not in kept.understanding.item.words  # "class" is a word, no misspelt "glass"
