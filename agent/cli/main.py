@@ -231,7 +231,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.set_defaults(handler=_eval)
 
     dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")
-    dialogues.add_argument("paths", nargs="*", default=["corpora/dialogues"])
+    dialogues.add_argument("paths", nargs="*", default=[str(CORPORA_DIR / "dialogues")],
+                           help="suite files or folders (default: the packaged corpora/dialogues)")
     dialogues.add_argument("--verbose", "-v", action="store_true", help="print every turn")
     sweep.add_options(dialogues)
     user_catalog.add_options(dialogues)
