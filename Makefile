@@ -4,6 +4,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 INSTALLED := $(VENV)/.installed
 PIP_TOOLS := .cache/pip-tools
+PIP_VERSION := 25.3
 LOCK := $(PIP_TOOLS)/bin/pip-compile --quiet --generate-hashes --allow-unsafe --strip-extras \
 	--no-emit-index-url --no-emit-find-links
 
@@ -20,6 +21,9 @@ setup: $(INSTALLED) render-deps models
 # Exactly the locked versions, each checked against its hash, then the project itself.
 $(INSTALLED): requirements.lock pyproject.toml
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	@# pip before 23.3 checks an extra's requirement ("smart-open[http]") against the newest
+	@# release instead of the locked one, so the locked install breaks when a release appears
+	$(BIN)/python -m pip install --quiet pip==$(PIP_VERSION)
 	$(BIN)/python -m pip install --quiet --require-hashes -r requirements.lock
 	$(BIN)/python -m pip install --quiet --no-deps -e . --config-settings editable_mode=compat
 	@touch $@
