@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
+from typing import Mapping
 
 import numpy as np
 
@@ -64,6 +65,11 @@ class Ranking:
     def without(self, excluded: set[str]) -> "Ranking":
         keep = [i for i, name in enumerate(self.items) if name not in excluded]
         return _ranking([self.items[i] for i in keep], np.array([self.scores[i] for i in keep]))
+
+    def shifted(self, prior: Mapping[str, float]) -> "Ranking":
+        """Each object's score plus its prior (0 for objects the prior does not name)."""
+        return _ranking(list(self.items), np.array([s + prior.get(name, 0.0)
+                                                    for name, s in zip(self.items, self.scores)]))
 
 
 def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:

@@ -23,5 +23,8 @@ LINKING_VERBS = frozenset({"be", "feel", "get", "seem", "look", "become", "grow"
 
 NEGATORS = frozenset({"not", "n't", "no", "never", "nothing"})
 
+# Modals of ability: "I can't find my phone" says what the speaker lacks, not what they refuse.
+ABILITY_MODALS = frozenset({"can", "could"})
+
 # Closed-class words that refer by pointing ("give me this", "that one over there").
 DEMONSTRATIVES = frozenset({"this", "that", "these", "those", "here", "there"})

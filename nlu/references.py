@@ -19,6 +19,7 @@ from grounding.attributes import ROBOT_WORDS
 from grounding.catalog import load_catalog
 from grounding.description import Reference, Relation
 from grounding.targets import OTHER_PERSON_WORDS, SPEAKER_WORDS, resolve_person
+from grounding.wordnet import wordnet
 from nlu.lexicon import NEGATORS, PLACEHOLDERS
 
 MODIFIER_DEPS = {"amod", "compound", "nmod", "advmod", "acomp", "npadvmod", "conj", "nummod",
@@ -31,6 +32,8 @@ RECIPIENT_PREPS = frozenset({"to", "for"})   # "give it to me": the delivery per
 POINTING = frozenset({"it", "this", "that", "these", "those"})
 MAX_RELATION_WORDS = 5
 CLAUSE_POS = {"AUX", "PRON", "CCONJ", "SCONJ"}  # and infinitives: "something to eat with"
+PERSON_LEXFILE = "18"  # WordNet's noun.person: "daughter", "friend", "neighbour", "mum"
+MENTION_DEPS = {"nsubj", "nsubjpass", "dobj", "pobj", "dative", "poss", "appos", "conj"}  # arguments, not "Hand"
 
 
 @lru_cache(maxsize=1)
@@ -51,7 +54,7 @@ def _is_person(token: Token, users: frozenset[str]) -> bool:
 
 def _names_object(token: Token) -> bool:
     return token.pos_ not in {"ADP", "DET", "VERB", "AUX"} and (
-        token.lower_ in _object_words() or token.lemma_.lower() in _object_words())
+        token.lower_ in _object_words() or noun_form(token) in _object_words())
 
 
 def _head(doc: Doc, users: frozenset[str]) -> Token | None:
@@ -192,10 +195,56 @@ def references(doc: Doc, users: tuple[str, ...] = ()) -> Reference:
     tokens = [t for t in sorted(set(tokens), key=lambda t: t.i)  # a place's preposition says little
               if t.i not in used and t not in name and t.is_alpha and not _is_person(t, user_set)
               and t.lower_ not in PLACEHOLDERS and t.pos_ != "ADP"]
-    noun_head = " ".join(t.lemma_.lower() if t is head else t.lower_ for t in name) or None
+    noun_head = " ".join(noun_form(t) if t is head else t.lower_ for t in name) or None
     return Reference(words=tuple(t.lower_ for t in tokens),
                      lemmas=tuple(t.lemma_.lower() for t in tokens),
                      head=noun_head, relations=tuple(relations), head_kind=_kind(head))
+
+
+def noun_form(token: Token) -> str:
+    """A word's lemma, except a plural that names a thing of its own: "glasses" are spectacles
+    and "scissors" one tool, where "apples" are apples and "strings" a string section."""
+    lemma = token.lemma_.lower()
+    if token.tag_ == "NNS" and token.is_alpha and token.lower_ != lemma and _own_plural(token.lower_, lemma):
+        return token.lower_
+    return lemma
+
+
+@lru_cache(maxsize=4096)
+def _own_plural(plural: str, singular: str) -> bool:
+    """WordNet lists the plural as a word whose most frequent sense is a thing a hand can hold,
+    of another kind than the singular's (glass is a substance) or with no singular at all."""
+    if wordnet().lemma(plural) != plural:
+        return False  # "apples": only the suffix rule finds it
+    sense = wordnet().synsets(plural)[0]
+    single = wordnet().synsets(singular)
+    return sense.physical and (not single or single[0].lexfile != sense.lexfile)
+
+
+@lru_cache(maxsize=4096)
+def _person_noun(lemma: str) -> bool:
+    return any(s.lexfile == PERSON_LEXFILE for s in wordnet().synsets(lemma))
+
+
+def _third_person(token: Token, users: frozenset[str]) -> bool:
+    """A person who is not at the table, mentioned as a noun phrase: "my daughter", "a friend of
+    mine", "Tom". A word that names a catalog object ("the dog") is the object, not a person."""
+    if token.dep_ not in MENTION_DEPS or _is_person(token, users) or _names_object(token):
+        return False  # a user, a pronoun, the robot ("Robot, give her ...") or an object
+    return token.pos_ == "PROPN" or token.pos_ == "NOUN" and _person_noun(token.lemma_.lower())
+
+
+def antecedent(pronoun: Token, users: tuple[str, ...], speaker: str) -> str | None:
+    """Who "she" / "him" is: the nearest person the sentence mentions before it, a user ("Furong
+    looks bored, give her a book") or someone not at the table, who leaves the speaker to receive
+    ("my daughter is sad, give her the bear"); with no one before it, the other user at the table."""
+    user_set = frozenset(u.lower() for u in users)
+    for token in reversed(pronoun.doc[:pronoun.i]):
+        if token.lower_ in user_set:
+            return resolve_person(token.text, users, speaker)
+        if _third_person(token, user_set):
+            return speaker
+    return resolve_person(pronoun.text, users, speaker)
 
 
 def recipient(target: str | None, said: Reference, users: tuple[str, ...], speaker: str) -> str | None:

@@ -9,11 +9,12 @@ from dataclasses import dataclass
 
 from spacy.tokens import Doc, Token
 
-from nlu.lexicon import LIGHT_VERBS, LINKING_VERBS, NEGATORS, PERSON_PRONOUNS, PLACEHOLDERS
+from nlu.lexicon import ABILITY_MODALS, LIGHT_VERBS, LINKING_VERBS, NEGATORS, PERSON_PRONOUNS, PLACEHOLDERS
 
 ITEM, TARGET, NONE = "item", "target", "none"
 NOUNS = {"NOUN", "PROPN"}
 PREDICATIVE = {"acomp", "attr", "oprd"}
+RESULT_DEPS = {"prt", "acomp", "oprd", "xcomp", "ccomp"}  # "keep it up", "get it open"
 FEELING_POS = {"ADJ", "VERB", "ADV"}
 GIVING_VERBS = frozenset({"give", "bring", "pass", "hand", "take", "put", "send", "deliver", "get", "leave"})
 # Words that judge or point rather than describe ("the wrong one", "the other one").
@@ -40,6 +41,15 @@ def _scope(token: Token) -> list[Token]:
     return found
 
 
+def _unable(verb: Token) -> bool:
+    """Not being able to get at a thing ("can't find my phone", "couldn't reach the cup"): a verb
+    that frames a request, under a modal of ability, with a plain object. "I can't keep my head
+    up", "can't get it open" say what cannot be done with it, as before."""
+    deps = {c.dep_ for c in verb.children}
+    return (verb.lemma_.lower() in LIGHT_VERBS and "dobj" in deps and not deps & RESULT_DEPS
+            and any(c.dep_ == "aux" and c.lemma_.lower() in ABILITY_MODALS for c in verb.children))
+
+
 def negated_tokens(doc: Doc) -> set[int]:
     """Tokens the speaker rules out: "not the fork", "I don't want the knife", "not for me"."""
     negated: set[int] = set()
@@ -48,6 +58,8 @@ def negated_tokens(doc: Doc) -> set[int]:
             continue
         if token.lower_ == "no" and doc[token.i + 1].is_punct:
             continue  # "No, ..." answers the question; it negates nothing in the sentence
+        if token.dep_ == "neg" and _unable(token.head):
+            continue  # "I can't find my phone": the speaker lacks it, and asks for it
         if token.dep_ == "neg" and token.head.pos_ in {"VERB", "AUX"} and token.head.i > token.i:
             scopes = [c for c in token.head.children if c.dep_ in {"dobj", "attr", "xcomp", "acomp"}]
         else:  # "not the fork", "not for me": the first noun phrase after the negator

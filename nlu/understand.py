@@ -11,13 +11,13 @@ from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.tokens import Doc, Token
 
 from grounding.attributes import WordModel
-from grounding.targets import resolve_person
+from grounding.targets import OTHER_PERSON_WORDS, resolve_person
 from nlu import model as nlu_model
 from nlu.acts import ActModel, act_of
 from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
-from nlu.references import recipient, references
+from nlu.references import antecedent, noun_form, recipient, references
 from nlu.rules import ITEM, TARGET, negated_tokens
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
@@ -58,15 +58,18 @@ def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> Ite
         words=tuple(_keyword(t) for t in tokens),
         lemmas=tuple(t.lemma_.lower() for t in tokens),
         phrase=" ".join(t.text for t in span).lower(),
-        head=head.lemma_.lower() if head is not None else None,
+        head=noun_form(head) if head is not None else None,
         verb=verb.lemma_.lower() if verb is not None else None,
+        said=tuple(t.lower_ for t in tokens),
     )
 
 
 def _keyword(token: Token) -> str:
-    """Nouns and plain verbs by lemma ("apples" -> "apple"); participles and adjectives as said,
-    since "parched" and "pouring" mean more than "parch" and "pour"."""
-    if token.pos_ in {"NOUN", "PROPN"} or token.tag_ in {"VB", "VBD", "VBZ", "VBP"}:
+    """Nouns and plain verbs by lemma ("apples" -> "apple", but "glasses" stay glasses);
+    participles and adjectives as said, since "parched" and "pouring" mean more than "parch" and "pour"."""
+    if token.pos_ in {"NOUN", "PROPN"}:
+        return noun_form(token)
+    if token.tag_ in {"VB", "VBD", "VBZ", "VBP"}:
         return token.lemma_.lower()
     return token.lower_
 
@@ -108,8 +111,10 @@ def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
 
 
 def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
-    """The delivery person: a named or third person wins over "I" ("I want Furong to have it")."""
-    people = [resolve_person(doc[i].text, users, speaker) for i, tag in enumerate(tags) if tag == TARGET]
+    """The delivery person: a named or third person wins over "I" ("I want Furong to have it");
+    "she" / "him" is whom the sentence mentioned before it."""
+    people = [antecedent(doc[i], users, speaker) if doc[i].lower_ in OTHER_PERSON_WORDS
+              else resolve_person(doc[i].text, users, speaker) for i, tag in enumerate(tags) if tag == TARGET]
     people = [p for p in people if p is not None]
     others = [p for p in people if p != speaker]
     return others[-1] if others else (people[0] if people else None)

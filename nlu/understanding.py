@@ -65,6 +65,7 @@ class ItemWords:
     phrase: str = ""               # the phrase they sit in ("feed my monkey")
     head: str | None = None        # the phrase's head noun or adjective ("monkey")
     verb: str | None = None        # the verb governing it ("feed")
+    said: tuple[str, ...] = ()     # the words as typed, lower-case ("sissors" for "sissor")
 
     def __bool__(self) -> bool:
         return bool(self.words)

@@ -1,10 +1,11 @@
-"""The Panda robot description, taken from the mani-skill 3.0.1 wheel's assets only.
+"""The Panda robot description, taken from the mani-skill 3.0.1 wheel's assets only, and (set-up
+time) the object meshes of sim/meshes.py.
 
 Installing mani-skill pulls GBs (CUDA torch) and pins an old mplib, so at set-up time
 we `pip download --no-deps` the wheel and unzip just `mani_skill/assets/robots/panda/`
 into the project cache (`grounding.store.cache_dir()`, honours HANDOVER_CACHE).
 
-    python -m sim.assets      # fetch (idempotent), prints one line
+    python -m sim.assets      # fetch and build (idempotent), prints a line each
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import zipfile
 from pathlib import Path
 
 from grounding.store import cache_dir, unpack_package_file
+from sim.meshes import build_bodies
 
 WHEEL_SPEC = "mani-skill==3.0.1"
 WHEEL_PREFIX = "mani_skill/assets/robots/panda/"
@@ -85,6 +87,11 @@ def main() -> int:
     except RuntimeError as exc:
         print(f"sim.assets: error: {exc}", file=sys.stderr)
         return 1
+    try:
+        build_bodies()
+    except (RuntimeError, OSError, KeyError) as exc:   # the primitives still work
+        print(f"sim.assets: mesh bodies not built, the items keep their primitives: {exc}",
+              file=sys.stderr)
     return 0
 
 

@@ -129,13 +129,14 @@ def run(jobs: list[tuple], render: bool | None, verbose: bool, map_trials=None,
     work = partial(trial, render=render, verbose=verbose)
     done = map_trials(work, jobs) if map_trials else [work(job) for job in jobs]
     per = defaultdict(lambda: defaultdict(lambda: [0, 0]))
-    walls, ok_walls, sims, failures = [], [], [], []
+    walls, ok_walls, cpus, sims, failures = [], [], [], [], []
     kinds = dict.fromkeys(KINDS, 0)
     retried = 0
     for (item, user, seed, scene), (res, _) in zip(jobs, done):
         per[item][user][1] += 1
         per[item][user][0] += int(res.success)
         walls.append(res.wall_s)
+        cpus.append(res.cpu_s)
         sims.append(res.sim_s)
         retried += int(res.attempts > 1)
         if res.success:
@@ -163,6 +164,8 @@ def run(jobs: list[tuple], render: bool | None, verbose: bool, map_trials=None,
         "wall_s_median": round(statistics.median(walls), 3) if walls else None,
         "wall_s_p90": round(float(np.percentile(walls, 90)), 3) if walls else None,
         "wall_s_median_successes": round(statistics.median(ok_walls), 3) if ok_walls else None,
+        # wall time moves with the machine's load (other processes); CPU time much less
+        "cpu_s_median": round(statistics.median(cpus), 3) if cpus else None,
         "sim_s_median": round(statistics.median(sims), 2) if sims else None,
         "build_s_first_scene": round(build_s, 2),
         "render_s_per_frame_median": render_s,

@@ -55,6 +55,7 @@ class HandoverResult:
     distance_m: float
     sim_s: float
     wall_s: float
+    cpu_s: float                          # this process's CPU time (all its threads)
     perception: str                       # "camera" | "ground-truth"
     reason: str = ""
     grasp: str = ""                       # "top" | "side" | ""
@@ -71,6 +72,7 @@ class HandoverResult:
                 "reason": self.failure or None, "detail": self.reason,
                 "attempts": self.attempts, "distance_m": round(self.distance_m, 4),
                 "sim_s": round(self.sim_s, 3), "wall_s": round(self.wall_s, 3),
+                "cpu_s": round(self.cpu_s, 3),
                 "perception": self.perception}
 
 
@@ -108,7 +110,7 @@ class HandoverSimulator:
 
     def handover(self, item: str, to: str, render_dir: Path | None = None) -> HandoverResult:
         """Grasp `item` and hand it to user `to`. Never raises for physical failures."""
-        t0 = time.perf_counter()
+        t0, cpu0 = time.perf_counter(), time.process_time()
         steps0 = self.table.steps
         if item not in self.table.catalog.names:
             raise UnknownName(f"unknown item: {item!r}")
@@ -135,7 +137,8 @@ class HandoverSimulator:
         return HandoverResult(item=item, to=to, success=success,
                               distance_m=float(distance) if math.isfinite(distance) else -1.0,
                               sim_s=(self.table.steps - steps0) * TIMESTEP,
-                              wall_s=time.perf_counter() - t0, perception=self.perception,
+                              wall_s=time.perf_counter() - t0,
+                              cpu_s=time.process_time() - cpu0, perception=self.perception,
                               reason=reason, grasp=grasp_kind, snapshots=tuple(snaps),
                               attempts=attempt + 1)
 

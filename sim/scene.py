@@ -21,6 +21,7 @@ import sapien
 
 from grounding.catalog import Item, load_catalog
 from sim.assets import panda_paths
+from sim.meshes import Body, SOURCES, load_body
 from sim.layout import (
     TABLE_X,
     TABLE_Y,
@@ -117,6 +118,7 @@ class TableScene:
         self.static_material = self.scene.create_physical_material(0.8, 0.8, 0.0)
         self._build_static()
         self._build_robot()
+        self._load_bodies(quiet)
         self.camera = None
         if self.render:
             self._build_lights()
@@ -218,6 +220,22 @@ class TableScene:
         self.tcp = self.links["panda_hand_tcp"]
         self.robot_entity_ids = {link.entity.per_scene_id for link in self.robot.links}
 
+    def _load_bodies(self, quiet: bool) -> None:
+        """The items' mesh bodies from the set-up cache; an absent one keeps its primitive."""
+        self.bodies: dict[str, Body] = {}
+        missing = []
+        for source in SOURCES:
+            if source.item not in self.catalog.names:
+                continue
+            body = load_body(self.catalog.item(source.item))
+            if body is None:
+                missing.append(source.item)
+            else:
+                self.bodies[source.item] = body
+        if missing and not quiet:
+            print(f"sim: no mesh body for {', '.join(missing)} (run `make setup`); "
+                  "using their primitives", file=sys.stderr)
+
     def _build_lights(self):
         self.scene.set_ambient_light([0.45, 0.45, 0.45])
         self.scene.add_directional_light([0.3, 0.2, -1.0], [0.8, 0.8, 0.8], shadow=False)
@@ -228,7 +246,17 @@ class TableScene:
         l, w, h = (float(v) for v in item.size)
         mat, dens = self.object_material, OBJECT_DENSITY
         rgb = list(item.rgb)
-        if item.shape == "box":
+        body = self.bodies.get(item.name)
+        if body is not None:
+            if body.parts > 1:
+                b.add_multiple_convex_collisions_from_file(str(body.collision), material=mat,
+                                                           density=dens)
+            else:
+                b.add_convex_collision_from_file(str(body.collision), material=mat, density=dens)
+            if self.render:
+                b.add_visual_from_file(str(body.visual),
+                                       material=sapien.render.RenderMaterial(base_color=rgb + [1.0]))
+        elif item.shape == "box":
             b.add_box_collision(half_size=[l / 2, w / 2, h / 2], material=mat, density=dens)
             if self.render:
                 b.add_box_visual(half_size=[l / 2, w / 2, h / 2], material=rgb)
@@ -349,10 +377,12 @@ class TableScene:
         return out
 
     def surface_points(self, name: str) -> np.ndarray:
-        """A few points on the proxy's surface, in world coordinates (for distances)."""
+        """A few points on the body's surface, in world coordinates (for distances)."""
         item = self.catalog.item(name)
         l, w, h = (float(v) for v in item.size)
-        if item.shape == "box":
+        if name in self.bodies:
+            g = self.bodies[name].surface
+        elif item.shape == "box":
             g = np.array([[sx * l / 2, sy * w / 2, sz * h / 2]
                           for sx in (-1, 0, 1) for sy in (-1, 0, 1) for sz in (-1, 0, 1)])
         elif item.shape == "cylinder":

@@ -38,6 +38,38 @@ class HandoverFailed(Exception):
     pass
 
 
+def trapezoid(length: float, step: float) -> tuple[np.ndarray, np.ndarray]:
+    """Distance along a path of `length` (in the largest joint's radians) and its rate, every
+    `step` seconds, on a trapezoidal profile within VEL_LIMIT and ACC_LIMIT."""
+    ramp = min(VEL_LIMIT / ACC_LIMIT, math.sqrt(length / ACC_LIMIT))
+    top = ACC_LIMIT * ramp
+    total = 2 * ramp + max(0.0, (length - ACC_LIMIT * ramp * ramp) / top)
+    t = np.minimum(np.arange(1, int(np.ceil(total / step)) + 1) * step, total)
+    s = np.where(t < ramp, 0.5 * ACC_LIMIT * t ** 2,
+                 np.where(t > total - ramp, length - 0.5 * ACC_LIMIT * (total - t) ** 2,
+                          0.5 * ACC_LIMIT * ramp ** 2 + top * (t - ramp)))
+    ds = np.where(t < ramp, ACC_LIMIT * t, np.where(t > total - ramp, ACC_LIMIT * (total - t), top))
+    return s, ds
+
+
+class _Planner(mplib.Planner):
+    """mplib's planner with its screw paths timed on the trapezoid of the straight motions:
+    TOPP-RA took 10-15 ms a screw motion, about a tenth of a handover's wall time."""
+
+    def TOPP(self, path, step=0.1, verbose=False):
+        path = np.asarray(path, dtype=float)
+        arc = np.concatenate([[0.0], np.cumsum(np.abs(np.diff(path, axis=0)).max(axis=1))])
+        if arc[-1] < 1e-9:
+            return np.zeros(1), path[:1], np.zeros_like(path[:1]), np.zeros_like(path[:1]), 0.0
+        s, ds = trapezoid(float(arc[-1]), step)
+        pos = np.stack([np.interp(s, arc, path[:, j]) for j in range(path.shape[1])], axis=1)
+        seg = np.clip(np.searchsorted(arc, s, side="right") - 1, 0, len(arc) - 2)
+        slope = np.diff(path, axis=0) / np.maximum(np.diff(arc), 1e-12)[:, None]
+        vel = slope[seg] * ds[:, None]
+        times = np.arange(1, len(s) + 1) * step
+        return times, pos, vel, np.zeros_like(vel), float(times[-1])
+
+
 @dataclass(frozen=True)
 class Held:
     """An object in the hand, as pick_up left it."""
@@ -64,7 +96,7 @@ class PandaSkills:
 
     def __init__(self, table: TableScene):
         self.table = table
-        self.planner = mplib.Planner(
+        self.planner = _Planner(
             urdf=str(self.table.urdf), srdf=str(self.table.srdf), move_group="panda_hand_tcp",
             joint_vel_limits=np.full(7, VEL_LIMIT), joint_acc_limits=np.full(7, ACC_LIMIT))
         for name, half, pose in self.table.static_boxes:
@@ -173,12 +205,21 @@ class PandaSkills:
         for goal in nearest:
             if self._free_line(qpos, goal):
                 return self._timed([qpos, goal])
+        high = max(float(self.table.tcp_pose().p[2]), 0.0) + VIA_RISE
         for goal in nearest:
-            via = self._above(goal, max(float(self.table.tcp_pose().p[2]), 0.0) + VIA_RISE)
+            via = self._above(goal, high)
             if via is None:
                 continue
             if self._free_line(qpos, via) and self._free_line(via, goal):
                 return self._timed([qpos, via, goal])
+        # up from here first, then over to above the goal (a carry from a low lift otherwise
+        # swept the held object through the neighbours and needed RRT, 0.3-1 s)
+        rise = self._above(qpos, high)
+        if rise is not None and self._free_line(qpos, rise):
+            for goal in nearest:
+                via = self._above(goal, high)
+                if via is not None and self._free_line(rise, via) and self._free_line(via, goal):
+                    return self._timed([qpos, rise, via, goal])
         plan = self.planner.plan_qpos(goals, qpos, time_step=TIMESTEP, planning_time=planning_time)
         if plan["status"] != "Success":
             raise HandoverFailed(f"planning failed: {plan['status']}")
@@ -232,18 +273,9 @@ class PandaSkills:
             span = float(np.abs(b - a).max())
             if span < 1e-6:
                 continue
-            v, acc = VEL_LIMIT / span, ACC_LIMIT / span     # in path fraction per second
-            ramp = min(v / acc, math.sqrt(1.0 / acc))
-            top = acc * ramp
-            total = 2 * ramp + max(0.0, (1.0 - acc * ramp * ramp) / top)
-            t = np.arange(1, int(np.ceil(total / TIMESTEP)) + 1) * TIMESTEP
-            t = np.minimum(t, total)
-            s = np.where(t < ramp, 0.5 * acc * t ** 2,
-                         np.where(t > total - ramp, 1.0 - 0.5 * acc * (total - t) ** 2,
-                                  0.5 * acc * ramp ** 2 + top * (t - ramp)))
-            ds = np.where(t < ramp, acc * t, np.where(t > total - ramp, acc * (total - t), top))
-            pos.append(a + s[:, None] * (b - a))
-            vel.append(ds[:, None] * (b - a))
+            s, ds = trapezoid(span, TIMESTEP)
+            pos.append(a + (s / span)[:, None] * (b - a))
+            vel.append((ds / span)[:, None] * (b - a))
         if not pos:
             return {"status": "Success", "position": np.zeros((0, 7)), "velocity": np.zeros((0, 7))}
         return {"status": "Success", "position": np.vstack(pos), "velocity": np.vstack(vel)}

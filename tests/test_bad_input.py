@@ -245,7 +245,7 @@ GARBAGE = [  # bytes a cat on the keyboard or a binary paste gives, read with er
 def test_random_bytes_leave_the_offer_open(data):
     manager = trained().manager(("apple", "orange", "banana", "bottle", "book"), ("host", "Furong"), "host")
     offer = manager.turn("I want to eat fruit").decision
-    assert offer.action is Action.PROPOSE
+    assert offer.action in {Action.PROPOSE, Action.ASK_CHOICE}
     turn = manager.turn(data.decode("utf-8", "replace"))
     assert turn.understanding.kind is Kind.UNKNOWN
     assert turn.decision.action is Action.NOT_UNDERSTOOD

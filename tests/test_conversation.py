@@ -14,7 +14,8 @@ from agent.cli.main import main
 from agent.dialogue.decision import Action
 from agent.dialogue.world import Delivery, World
 from agent.evaluation.cases import InputError
-from agent.evaluation.suites import load_file
+from agent.evaluation import report
+from agent.evaluation.suites import load_file, run_dialogues
 from agent.learning import artefacts
 from agent.learning.artefacts import act_model, trained
 from nlu import acts, understand
@@ -24,6 +25,7 @@ from nlu.understanding import Act
 PROJECT = Path(__file__).resolve().parent.parent
 SUITE = PROJECT / "corpora" / "dialogues" / "conversation.yaml"
 HELD_OUT = PROJECT / "corpora" / "held_out" / "conversation.yaml"
+UNTUNED = PROJECT / "corpora" / "held_out" / "conversation_b.yaml"
 
 
 def _manager(scene, users=("host", "Furong")):
@@ -97,13 +99,16 @@ def test_the_conversation_suite_covers_the_points():
     dialogues = load_file(SUITE)
     assert len(dialogues) >= 60
     points = {d.name.split("-")[0] for d in dialogues}
-    assert {"p1", "p2", "p3", "p4", "p5"} <= points
+    assert {"p1", "p2", "p3", "p4", "p5", "p6"} <= points
     acts_expected = {t.expect.act for d in dialogues for t in d.turns if t.expect.act is not None}
     assert set(Act) - {Act.REQUEST} <= acts_expected
 
 
-def test_the_held_out_set_reads():
+def test_the_held_out_sets_read():
     assert len(load_file(HELD_OUT)) == 37
+    untuned = load_file(UNTUNED)
+    assert len(untuned) >= 40 and sum(len(d.turns) for d in untuned) >= 70
+    assert {d.name.split("-")[0] for d in untuned} == {f"p{n}" for n in range(1, 8)}
 
 
 def test_an_unknown_act_is_refused(tmp_path):
@@ -133,7 +138,8 @@ def test_the_world_records_who_has_what():
 
 
 def test_a_delivered_object_leaves_the_candidates():
-    manager = _manager(("bottle", "cup", "book"))
+    # proposals only (a width of 0): "yes" hands the first over
+    manager = trained().with_choice_gap(0.0).manager(("bottle", "cup", "book"), ("host", "Furong"), "host")
     assert manager.turn("I'm thirsty").decision.item in {"bottle", "cup"}
     given = manager.turn("yes").decision.item
     turn = manager.turn("I'm still thirsty")
@@ -167,7 +173,7 @@ def test_questions_are_answered_from_the_world():
 
 # -- a new request while a question is open; objects not on the table -------------------------------
 def test_a_new_request_drops_the_open_question():
-    learned = trained().with_choice_gap(10.0)
+    learned = trained().with_choice_gap(1.0)  # the cat and the dog are a choice (a wider set is asked openly)
     manager = learned.manager(("cat", "dog", "banana", "bottle"), ("host", "Furong"), "host")
     asked = manager.turn("I'd like a pet")
     assert asked.decision.action is Action.ASK_CHOICE
@@ -211,3 +217,82 @@ def test_misspelt_object_words_are_read():
     assert "orange" in turn.understanding.item.words
     kept = _manager(("book", "backpack", "cup")).turn("I've got so many books to carry to class")
     assert "glass" not in kept.understanding.item.words  # "class" is a word, no misspelt "glass"
+
+
+def test_a_misspelling_is_read_as_typed_when_its_lemma_is_too_far():
+    turn = _manager(("scissors", "book", "cup")).turn("could you pass me the scissers")
+    assert turn.understanding.item.said == ("scissers",) and "scissors" in turn.understanding.item.words
+    assert turn.decision.item == "scissors" and turn.decision.missing is None
+
+
+def test_a_plural_with_a_sense_of_its_own_is_not_its_singular():
+    glasses = understand("I need my glasses to read this", ("host", "Furong"), "host")
+    assert "glasses" in glasses.item.words and "glass" not in glasses.item.words
+    apples = understand("could I have some apples", ("host", "Furong"), "host")
+    assert "apple" in apples.item.words
+    turn = _manager(("wine glass", "book", "cup")).turn("where did my glasses go?")
+    assert turn.decision.missing.words == "glasses" and "no glasses on the table" in turn.reply
+    assert turn.decision.action is not Action.HAND_OVER  # what is closest by use is offered, not handed over
+
+
+# -- people -----------------------------------------------------------------------------------------
+@pytest.mark.parametrize("text, users, target", [
+    ("my son is sad, give him something to hug", ("host", "Furong"), "host"),
+    ("a colleague of mine is freezing, get her something warm", ("host", "Furong"), "host"),
+    ("Tom is coming round later and he is always hungry", ("host", "Furong"), "host"),
+    ("Furong is tired, bring her a coffee", ("host", "Furong"), "Furong"),
+    ("she would like a snack", ("host", "Furong"), "Furong"),
+    ("he wants something to read", ("Mia", "Tom"), "Tom"),
+    ("my daughter and Tom are hungry, give him a sandwich", ("Mia", "Tom"), "Tom"),
+])
+def test_a_pronoun_is_the_person_the_sentence_mentioned(text, users, target):
+    u = understand(text, users, users[0])
+    assert (u.target or users[0]) == target, (text, u.target)
+
+
+def test_someone_not_at_the_table_leaves_the_speaker_to_receive():
+    turn = _manager(("teddy bear", "book", "cup")).turn("my nephew is upset, could you find him something soft")
+    assert turn.decision.target == "host" and turn.decision.item == "teddy bear"
+
+
+@pytest.mark.parametrize("text, wanted", [
+    ("I can't find my keys", "key"),
+    ("I cannot reach the cup", "cup"),
+    ("Furong couldn't see the clock", "clock"),
+])
+def test_not_finding_or_reaching_a_thing_asks_for_it(text, wanted):
+    u = understand(text, ("host", "Furong"), "host")
+    assert wanted in u.item.words and not u.negated, (text, u)
+
+
+def test_not_wanting_a_thing_still_rules_it_out():
+    u = understand("I don't want the banana", ("host", "Furong"), "host")
+    assert u.negated == ("banana",) and "banana" not in u.item.words
+
+
+def test_a_lost_object_is_asked_for():
+    turn = _manager(("remote", "book", "cup")).turn("I can't find the remote anywhere")
+    assert turn.decision.item == "remote" and turn.decision.action in {Action.PROPOSE, Action.HAND_OVER}
+
+
+# -- the report's conversation sections -------------------------------------------------------------
+def test_the_report_counts_turns_by_act_and_passes_per_point(tmp_path):
+    suite = tmp_path / "talk.yaml"
+    suite.write_text(
+        "- name: p1-hello\n  scene: [cup, book]\n  turns:\n"
+        "    - user: hello there\n      expect: {act: greeting}\n"
+        "    - user: what is on the table?\n      expect: {act: ask_table}\n"
+        "- name: p6-wrong-on-purpose\n  scene: [cup, book]\n  turns:\n"
+        "    - user: good morning\n      expect: {act: goodbye}\n"
+        "    - user: bye\n      expect: {act: goodbye}\n")
+    results = list(run_dialogues(load_file(suite), learned=trained()))
+    rows = {r.act: r for r in report.turns_by_act(results)}
+    assert rows[Act.GREETING].turns == 2 and dict(rows[Act.GREETING].handled)[Action.ANSWER] == 2
+    assert rows[Act.ASK_TABLE].turns == 1 and Act.GOODBYE not in rows  # the failed dialogue stopped
+    rates = {r.point: r for r in report.point_rates(results)}
+    assert (rates["p1"].dialogues_passed, rates["p1"].turns_passed, rates["p1"].turns) == (1, 2, 2)
+    assert (rates["p6"].dialogues_passed, rates["p6"].turns_passed, rates["p6"].turns) == (0, 0, 2)
+    sections = report.conversation_sections(results, tmp_path)
+    assert [s.title for s in sections] == ["Turns by dialogue act", "Conversation suites: pass rate per point"]
+    assert (tmp_path / sections[0].image).stat().st_size > 1000
+    assert ["greeting", "2", "answer 2"] in sections[0].table[1]

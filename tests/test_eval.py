@@ -25,11 +25,14 @@ def test_predictions_and_table(tmp_path):
     result = run(tmp_path, [CASE, second], "--out", str(out))
     assert result.returncode == 0, result.stderr
     assert "feeling" in result.stdout and "MRR" in result.stdout and "baseline" in result.stdout
+    assert "first decision" in result.stdout and "help rate" in result.stdout
     predictions = [json.loads(line) for line in out.read_text().splitlines()]
     assert [p["id"] for p in predictions] == ["t1", "t2"]
     for p in predictions:
-        assert {"id", "type", "item_words", "target", "ranking", "rr"} <= set(p)
+        assert {"id", "type", "item_words", "target", "ranking", "rr", "decision", "offered"} <= set(p)
         assert len(p["item_words"]) <= 3
+        assert p["decision"] in {"propose", "ask_choice", "ask_open", "nothing_fits"}
+        assert p["offered"] and p["offered"] == p["ranking"][:len(p["offered"])]  # best first
     assert predictions[0]["ranking"][0] == "bottle" and predictions[0]["rr"] == 1.0
     assert sorted(predictions[0]["ranking"]) == sorted(CASE["scene"])
     assert predictions[1]["target"] == "Furong"

@@ -45,12 +45,14 @@ def test_chat_at_a_terminal(tmp_path):
         child.expect("session MRR - · 0 requests")
         child.expect("you> ")
 
-        child.sendline("no, something sour")
-        child.expect(r"Do you mean the (orange|apple), for you\?")
-        offered = child.match.group(1)
+        child.sendline("no, something sour")  # a proposal, or a choice when the calibrated set is wider
+        child.expect(r"Do you mean the (orange|apple), for you\?|Which one: (.*)\?")
+        offered, choice = child.match.group(1), child.match.group(2)
         child.expect("you> ")
-
-        child.sendline("yes")
+        if choice is not None:
+            assert "orange" in choice
+            offered = "orange"
+        child.sendline("yes" if choice is None else "the orange")
         child.expect(f"I handed the {offered} to you")
         child.expect("session MRR 0.500 · 1 request")
         child.expect("you> ")
@@ -82,7 +84,7 @@ def test_chat_at_a_terminal(tmp_path):
     assert records[0]["event"] == "start" and records[0]["speaker"] == "host"
     assert records[0]["scene"] == ["apple", "orange", "banana", "bottle", "book"]
     turns = [r for r in records if r["event"] == "turn"]
-    assert [t["action"] for t in turns[:3]] == ["propose", "propose", "hand_over"]
+    assert [t["action"] for t in turns[:3]] == ["propose", "propose" if choice is None else "ask_choice", "hand_over"]
     assert records[-1]["event"] == "end"
 
 

@@ -54,9 +54,14 @@ def built(tmp_path_factory):
     corpus = _slice(tmp, "dev40.jsonl", CORPORA_DIR / "dev" / "dev.jsonl", SLICE)
     unseen = _slice(tmp, "unseen5.jsonl", CORPORA_DIR / "dev" / "unseen.jsonl", 5)
     episodes = _slice(tmp, "episodes8.jsonl", CORPORA_DIR / "episodes" / "dev.jsonl", 8)
+    suite = tmp / "talk.yaml"  # two short dialogues: the default runs every suite
+    suite.write_text("- name: p1-hello\n  scene: [cup, book]\n  turns:\n    - user: hello robot\n"
+                     "      expect: {act: greeting}\n- name: p6-she\n  scene: [cup, book]\n  users: [host, Furong]\n"
+                     "  turns:\n    - user: she wants something to read\n      expect: {to: Furong}\n")
     out = tmp / "out"
     args = _parser().parse_args(["report", "--corpus", str(corpus), "--corpus", str(unseen),
-                                 "--episodes", str(episodes), "--out", str(out), "--quiet"])
+                                 "--episodes", str(episodes), "--dialogues", str(suite), "--out", str(out),
+                                 "--quiet"])
     assert args.handler(args) == 0
     return out
 
@@ -70,6 +75,12 @@ def test_writes_html_markdown_and_plots(built):
         assert f"]({name})" in md           # the Markdown embeds the same plots
     for needle in ("0.776", "0.572", "0.567", "0.617", "0.710", "0.656", "0.711"):
         assert needle in page and needle in md   # the paper's published numbers
+
+
+def test_the_conversation_sections_count_acts_and_points(built):
+    md = (built / "report.md").read_text()
+    assert "## Turns by dialogue act" in md and "| greeting | 1 | answer 1 |" in md
+    assert "## Conversation suites: pass rate per point" in md and "| p6 |" in md
 
 
 @pytest.mark.skipif(not CHROMIUM.exists(),

@@ -54,6 +54,11 @@ def test_possessive_name_is_the_target():
     ("I don't want the knife, give me the fork", {"knife"}),
     ("not for me, for Furong", {"me"}),
     ("No, I want something sour", set()),
+    # not being able to get at a thing is no refusal: it asks for it
+    ("I can't find my phone", set()),
+    ("Furong couldn't reach the cup", set()),
+    ("I can't eat the cake, I'm full", {"cake"}),
+    ("I'm so tired that I can't keep my head up.", {"my", "head"}),  # what cannot be done with it
 ])
 def test_negation_scope(text, negated):
     doc = parse(text)

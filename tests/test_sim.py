@@ -26,8 +26,9 @@ from sim.bench import full_scene, wilson  # noqa: E402
 from sim.grasping import CLEAR_ENOUGH, choose_grasp_kind, clearance, grasp_candidates  # noqa: E402
 from sim.handover import HandoverSimulator, UnknownName, failure_kind, run_handover  # noqa: E402
 from sim.layout import SECTOR_R, _corners, _overlap, footprint, sample_layout, user_layout  # noqa: E402
+from sim.meshes import DECOMPOSITION, SOURCES, decompose, fit, load_body, obj_text, read_obj  # noqa: E402
 from sim.perceive import perceive  # noqa: E402
-from sim.scene import TableScene, render_available  # noqa: E402
+from sim.scene import HOME_QPOS, TableScene, render_available  # noqa: E402
 
 ITEMS = ["banana", "book", "cup", "apple", "remote", "donut"]
 PROJECT = Path(__file__).resolve().parent.parent
@@ -130,6 +131,103 @@ def test_camera_perception_matches_ground_truth(sim):
     sim.reset(seed=0, items=ITEMS)
 
 
+def _prism(outline: list[tuple[float, float]], height: float) -> tuple[np.ndarray, np.ndarray]:
+    """A closed prism over a convex-or-not outline (fan-triangulated caps from its first corner)."""
+    n = len(outline)
+    v = np.array([(x, y, z) for z in (0.0, height) for x, y in outline], dtype=float)
+    faces = [(0, k + 1, k) for k in range(1, n - 1)] + [(n, n + k, n + k + 1) for k in range(1, n - 1)]
+    for k in range(n):
+        j = (k + 1) % n
+        faces += [(k, j, n + j), (k, n + j, n + k)]
+    return v, np.array(faces, dtype=np.int64)
+
+
+def test_a_mesh_is_fitted_to_the_catalog_size():
+    """A y-up, turned, off-centre mesh comes out z-up, its long side along x, centred, with the
+    item's catalog extents."""
+    v, _ = _prism([(0, 0), (0.3, 0), (0.3, 0.05), (0, 0.05)], 0.1)
+    yaw = 0.7
+    rot = np.array([[math.cos(yaw), -math.sin(yaw), 0], [math.sin(yaw), math.cos(yaw), 0], [0, 0, 1]])
+    v = v @ rot.T + [2.0, -1.0, 0.5]
+    y_up = v[:, [0, 2, 1]] * [1.0, 1.0, -1.0]          # z-up -> y-up
+    fitted = fit(y_up, (0.12, 0.04, 0.03), y_up=True)
+    assert np.allclose(fitted.max(axis=0) - fitted.min(axis=0), [0.12, 0.04, 0.03], atol=1e-6)
+    assert np.allclose((fitted.max(axis=0) + fitted.min(axis=0)) / 2, 0.0, atol=1e-9)
+    # the long side of the prism went to x: its corners sit on the box's x faces
+    assert np.isclose(np.abs(fitted[:, 0]).max(), 0.06) and np.sum(np.isclose(np.abs(fitted[:, 0]), 0.06)) == 8
+
+
+def test_obj_files_keep_their_parts(tmp_path):
+    """Written parts read back as one mesh, and SAPIEN loads each part as its own convex shape."""
+    import sapien
+    a, fa = _prism([(0, 0), (1, 0), (1, 1), (0, 1)], 1.0)
+    b, fb = _prism([(3, 0), (4, 0), (3.5, 1)], 0.5)
+    path = tmp_path / "two.obj"
+    path.write_text(obj_text([(a, fa), (b, fb)]))
+    v, f = read_obj(path)
+    assert np.allclose(v, np.vstack([a, b])) and len(f) == len(fa) + len(fb)
+    quads = tmp_path / "quad.obj"
+    quads.write_text("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1/1/1 2/2/1 3/3/1 4/4/1\nf -4 -2 -1\n")
+    assert read_obj(quads)[1].tolist() == [[0, 1, 2], [0, 2, 3], [0, 2, 3]]
+    shapes = sapien.physx.PhysxCollisionShapeConvexMesh.load_multiple(
+        str(path), np.ones(3, dtype=np.float32), sapien.physx.PhysxMaterial(1, 1, 0))
+    assert len(shapes) == 2
+
+
+def test_a_concave_mesh_is_decomposed_into_small_convex_parts():
+    pytest.importorskip("coacd")
+    v, f = _prism([(0, 0), (0.1, 0), (0.1, 0.02), (0.02, 0.02), (0.02, 0.1), (0, 0.1)], 0.03)
+    parts = decompose(v, f)
+    assert parts is not None and len(parts) >= 2       # an L is not one convex piece
+    assert all(len(pv) <= DECOMPOSITION["max_ch_vertex"] for pv, _ in parts)
+    every = np.vstack([pv for pv, _ in parts])
+    assert np.allclose(every.min(axis=0), v.min(axis=0), atol=3e-3)
+    assert np.allclose(every.max(axis=0), v.max(axis=0), atol=3e-3)
+
+
+MESH_ITEMS = [s.item for s in SOURCES]
+
+
+@pytest.mark.skipif(any(load_body(load_catalog().item(n)) is None for n in MESH_ITEMS),
+                    reason="mesh bodies not built (run `make setup`)")
+def test_mesh_items_get_their_bodies_and_rest_upright():
+    from sapien.physx import PhysxCollisionShapeConvexMesh, PhysxRigidDynamicComponent
+    scene = TableScene(MESH_ITEMS + ["banana"], seed=4, render=False, quiet=True)
+    scene.step(250)
+    for name in MESH_ITEMS:
+        body = scene.bodies[name]
+        rigid = scene.actors[name].find_component_by_type(PhysxRigidDynamicComponent)
+        shapes = rigid.get_collision_shapes()
+        assert all(isinstance(s, PhysxCollisionShapeConvexMesh) for s in shapes)
+        assert len(shapes) == body.parts
+        size = np.array(scene.item(name).size)
+        assert np.allclose(body.surface.max(axis=0) - body.surface.min(axis=0), size, atol=0.004)
+        assert abs(scene.object_pose(name).p[2] - size[2] / 2) < 0.006, name   # not toppled
+    assert "banana" not in scene.bodies
+
+
+def test_an_absent_mesh_body_leaves_the_primitive(tmp_path, monkeypatch, capsys):
+    from sapien.physx import PhysxCollisionShapeCylinder, PhysxRigidDynamicComponent
+    (tmp_path / "panda").symlink_to(panda_paths()[0].parent)
+    monkeypatch.setenv("HANDOVER_CACHE", str(tmp_path))
+    scene = TableScene(["cup", "banana"], seed=1, render=False)
+    assert "no mesh body for" in capsys.readouterr().err and not scene.bodies
+    rigid = scene.actors["cup"].find_component_by_type(PhysxRigidDynamicComponent)
+    assert isinstance(rigid.get_collision_shapes()[0], PhysxCollisionShapeCylinder)
+
+
+def test_screw_paths_are_timed_within_the_joint_limits():
+    """The planner's TOPP replacement: the path's end reached, every joint within its limits."""
+    from sim.skills import ACC_LIMIT, TIMESTEP, VEL_LIMIT, _Planner
+    path = np.array([np.linspace(0, 0.8, 30) ** 1.5, np.linspace(0, -0.3, 30)] + [np.zeros(30)] * 5).T
+    times, pos, vel, _, duration = _Planner.TOPP(None, path, TIMESTEP)
+    assert np.allclose(pos[-1], path[-1]) and np.allclose(vel[-1], 0.0, atol=1e-6)
+    assert np.abs(vel).max() <= VEL_LIMIT + 1e-6
+    assert np.abs(np.diff(pos, axis=0)).max() <= VEL_LIMIT * TIMESTEP + 1e-6
+    assert duration == pytest.approx(len(pos) * TIMESTEP)
+    assert duration >= 2 * math.sqrt(path[-1, 0] / ACC_LIMIT) - TIMESTEP
+
+
 def test_grasp_rule():
     assert choose_grasp_kind((0.16, 0.035, 0.035)) == "top"   # banana lying down
     assert choose_grasp_kind((0.03, 0.03, 0.18)) == "side"    # standing bottle
@@ -177,6 +275,43 @@ def test_a_neighbour_in_the_way_is_moved_aside(sim):
     sim.reset(seed=0, items=ITEMS)
 
 
+def test_a_move_rises_over_what_stands_between(sim):
+    """A wall between two low hand poses blocks the straight path and the one through a point
+    over the goal: the hand goes up from where it is, over and down, without RRT."""
+    import sapien
+    from sim.skills import _box_object
+    sim.reset(seed=0, items=["apple"])
+    sim.table.place_item("apple", 0.35, -0.45)
+    skills = sim.skills
+    skills._sync_planning_world([])
+    world = skills.planner.planning_world
+    world.add_object(_box_object("wall", np.array([0.15, 0.01, 0.09]), sapien.Pose([0.45, 0, 0.09])))
+    skills.planner.acm.set_entry("table", "wall", True)
+    try:
+        down = sim.table.tcp_pose().q
+        skills.begin(0)                      # IK's random restarts, seeded
+        elbow_up = lambda found: min(found, key=lambda g: np.abs(g[:7] - HOME_QPOS[:7]).max())  # noqa: E731
+        start = elbow_up(skills._ik(sapien.Pose([0.45, -0.2, 0.12], down)))
+        goals = [elbow_up(skills._ik(sapien.Pose([0.45, 0.2, 0.12], down)))]
+        sim.table.robot.set_qpos(start)
+        sim.table.hold(start)
+        sim.table.step(50)
+        qpos = sim.table.qpos()
+        assert not skills._free_line(qpos, goals[0])
+        via = skills._above(goals[0], float(sim.table.tcp_pose().p[2]) + 0.15)
+        assert not (skills._free_line(qpos, via) and skills._free_line(via, goals[0]))
+        plan = skills._plan(goals, qpos, 1.0)
+        assert set(plan) == {"status", "position", "velocity"}      # ours, not OMPL's
+        state = qpos.copy()
+        check = world.check_collision
+        for row in plan["position"][::10]:
+            state[:7] = row
+            assert not skills.planner.check_for_collision(check, state)
+    finally:
+        world.remove_object("wall")
+        sim.reset(seed=0, items=ITEMS)
+
+
 def test_unreachable_item_fails_cleanly(sim):
     sim.reset(seed=0)
     sim.table.place_item("donut", 0.78, 0.62)     # far corner of the table, out of reach
@@ -214,7 +349,7 @@ def test_cli_json_line():
     assert len(lines) == 1
     data = json.loads(lines[0])
     assert set(data) == {"item", "to", "success", "reason", "detail", "attempts", "distance_m",
-                         "sim_s", "wall_s", "perception"}
+                         "sim_s", "wall_s", "cpu_s", "perception"}
     assert data["success"] is True and data["perception"] == "ground-truth"
     assert data["reason"] is None and data["detail"] == ""
     bad = subprocess.run([sys.executable, "-c", harness, "sim", "handover", "unicorn", "--to",

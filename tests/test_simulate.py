@@ -26,7 +26,8 @@ def _write(path: Path, records) -> Path:
     return path
 
 
-def test_simulate_output_shape(tmp_path, capsys):
+def test_simulate_output_shape(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")  # every column's title on one line
     episodes = _write(tmp_path / "ep.jsonl", EPISODES)
     out = tmp_path / "out.jsonl"
     assert main(["simulate", str(episodes), "--out", str(out)]) == 0
@@ -35,13 +36,15 @@ def test_simulate_output_shape(tmp_path, capsys):
     for r in results:
         assert set(r) == {"id", "success", "proposals", "questions", "turns"}
         assert isinstance(r["success"], bool)
-        assert 0 <= r["questions"] <= r["proposals"] <= 6
+        assert 0 <= r["proposals"] <= 6 and r["questions"] >= 0
+        asked = sum(t["action"] in {"ask_choice", "ask_open"} for t in r["turns"])
+        assert r["questions"] == asked  # choice and open questions, each a turn of the person
         assert r["turns"][0]["user"] == next(e["opening"] for e in EPISODES if e["id"] == r["id"])
         assert all(set(t) == {"user", "agent", "action"} for t in r["turns"])
         if r["success"]:
             assert r["turns"][-1]["action"] == "hand_over"
     table = capsys.readouterr().out
-    for column in ("episodes", "success rate", "mean proposals", "mean questions", "MRR"):
+    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR"):
         assert column in table
 
 
@@ -58,7 +61,7 @@ def test_hint_then_plain_no(tmp_path):
     (episode,) = read_episodes(_write(tmp_path / "ep.jsonl", [dict(
         EPISODES[0], id="h", scene=["apple", "banana", "orange", "cup", "book"], goal="book",
         opening="I'd like the apple", hints=["no, something else"])]))
-    result = run_episode(episode, trained())
+    result = run_episode(episode, trained().with_choice_gap(0.0))  # proposals only: a choice is answered "neither"
     users = [t["user"] for t in result.turns]
     assert users[:3] == ["I'd like the apple", "no, something else", "no"]
 

@@ -59,7 +59,7 @@ def test_simulate_on_two_workers_is_serial_simulate(tmp_path):
 
 def _eval_records(corpus: Path, backend: str, jobs: int) -> list[dict]:
     results = sweep(partial(scored, grounding=trained().grounding), eval_cases(corpus), jobs, backend)
-    return _numbers([r.record() for r in results])
+    return _numbers([r.record(trained().policy) for r in results])
 
 
 def test_eval_on_a_local_dask_cluster(tmp_path):

@@ -43,6 +43,7 @@ Or command the arm: "grasp the cup", "give it to Furong", "put it down (there)",
   /remove NAME                take it off the table
   /users  the people at the table
   /reset  forget the open request
+  /forget [NAME]  forget what you (or NAME) meant in past sessions (your choices, yes and no)
   /help   this text
   /quit   end the chat (Ctrl-D and Ctrl-C work too)"""
 
@@ -222,6 +223,8 @@ class Chat:
                      else "Nothing was open. What would you like?")
         elif name == "/point":
             self.point(line.split()[1:])
+        elif name == "/forget":
+            self.forget(line.split()[1:])
         elif name == "/add" and self.robot is not None:
             self.note("/add works in a text chat (--no-sim); for the simulation, start it with --catalog FILE.yaml")
         elif name == "/add":
@@ -237,6 +240,17 @@ class Chat:
             self.note(f"unknown command {printable(name, 40)}: try /help")
         self._log(self.log.append_command, name)
         return True
+
+    def forget(self, words: list[str]) -> None:
+        """/forget or /forget NAME: clear a person's memory (the speaker's by default)."""
+        memory = self.session.memory
+        if memory is None:
+            self.note("memory is off in this chat (--no-memory): nothing is kept")
+            return
+        person = " ".join(words) or self.session.speaker
+        forgotten = memory.forget(person)
+        self.note(f"forgot what {printable(person, 40)} meant before ({forgotten} "
+                  f"event{'s' if forgotten != 1 else ''})")
 
     def point(self, words: list[str]) -> None:
         """/point ITEM or /point X Y: the speaker points there, with a few degrees of noise."""
@@ -334,11 +348,17 @@ def _read_line(interactive: bool) -> str:
     return line.rstrip("\r\n")
 
 
-def _build(args, console: Console, scene, users, speaker):
-    """(learned parameters, robot, robot kind, notices): loads everything before the first prompt."""
+def _build(args, console: Console, scene, users, speaker, sessions):
+    """(learned parameters, robot, robot kind, memory, notices): loads everything before the first prompt."""
     from agent.learning.artefacts import trained
 
     notices: list[str] = []
+    memory = None
+    if not getattr(args, "no_memory", False):
+        from agent.dialogue.memory import MEMORY_FILE, Memory
+        memory = Memory.open(sessions.parent / MEMORY_FILE)  # beside the session logs; unreadable: moved aside
+        if memory.notice:
+            notices.append(memory.notice)
     robot, kind = None, "text"
     if not getattr(args, "no_sim", False):
         from agent.robots.simulated import SimRobot, SimUnavailable
@@ -362,7 +382,7 @@ def _build(args, console: Console, scene, users, speaker):
             notices.append(f"{exc}; text only")
             robot.close()
             robot, kind = None, "text"
-    return learned, robot, kind, notices
+    return learned, robot, kind, memory, notices
 
 
 def run_chat(args) -> int:
@@ -391,7 +411,7 @@ def run_chat(args) -> int:
     # Models (and the simulator) load in the background while the person reads the scene and
     # types; the first line waits for them only if it comes sooner.
     loader = ThreadPoolExecutor(max_workers=1, thread_name_prefix="handover-load")
-    pending = loader.submit(_build, args, console, scene, users, speaker)
+    pending = loader.submit(_build, args, console, scene, users, speaker, sessions)
     loader.shutdown(wait=False)
     console.print(scene_table(scene))
     other = f" for {users[-1]}" if len(users) > 1 else ""
@@ -407,9 +427,9 @@ def run_chat(args) -> int:
         if console.is_terminal and not pending.done():
             label = "loading... (language models" + ("" if getattr(args, "no_sim", False) else ", simulation") + ")"
             with console.status(label, spinner="dots"):
-                learned, robot, kind, notices = pending.result()
+                learned, robot, kind, memory, notices = pending.result()
         else:
-            learned, robot, kind, notices = pending.result()
+            learned, robot, kind, memory, notices = pending.result()
         loaded_s = time.perf_counter() - started
         from agent.dialogue.session_log import Header, SessionLog
         log = SessionLog(sessions,
@@ -418,7 +438,7 @@ def run_chat(args) -> int:
         if robot is not None:  # point into what the robot's camera sees
             from agent.dialogue.world_view import perceived_view
             look = lambda: perceived_view(robot.perceive(), users)  # noqa: E731
-        manager = learned.manager(scene, users, speaker, robot=robot, log=log, look=look)
+        manager = learned.manager(scene, users, speaker, robot=robot, log=log, look=look, memory=memory)
         if robot is not None and robot.rendering:
             robot.snapshot_dir = log.path.parent / f"{log.id}-snapshots"
         chat = Chat(console, manager, log, kind, robot)
@@ -463,6 +483,8 @@ def run_chat(args) -> int:
         done = ready()
         done.goodbye()
         done.log.close()
+        if done.session.memory is not None:
+            done.session.memory.close()
         if done.robot is not None:
             done.robot.close()
         console.file.flush()

@@ -18,6 +18,7 @@ from agent.learning import user_catalog
 from grounding.store import CORPORA_DIR, check_writable
 
 MAX_DRAWS = 1000  # eval --draws: noise draws per pointing case
+MAX_PEOPLE = 100  # memory-bench --people
 FIT_CORPUS = CORPORA_DIR / "dev" / "dev.jsonl"  # what the ranker is fitted on: generalise's default
 
 
@@ -28,16 +29,38 @@ def _version() -> str:
         return "unknown"
 
 
+def _confidence(text: str) -> float:
+    try:
+        level = float(text)
+    except ValueError:
+        level = math.nan
+    if not 0 < level < 1:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a level between 0 and 1 (e.g. 0.9)")
+    return level
+
+
+def _add_confidence(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--confidence", type=_confidence, metavar="LEVEL",
+                        help="candidate sets hold the wanted object with this probability "
+                             "(conformal, calibrated on the dev requests; default chosen on the dev dialogues)")
+
+
+def _learned(args):
+    """The trained parameters, at the --confidence level asked for."""
+    from agent.learning.artefacts import trained
+    learned = trained()
+    return learned.at_confidence(args.confidence) if args.confidence is not None else learned
+
+
 def _eval(args) -> int:
     from functools import partial
 
     from rich.console import Console
     from rich.progress import Progress
 
-    from agent.cli.tables import eval_table
+    from agent.cli.tables import decision_table, eval_table
     from agent.evaluation import requests as evaluate
     from agent.evaluation.cases import eval_cases
-    from agent.learning.artefacts import trained
 
     if not 1 <= args.draws <= MAX_DRAWS:
         raise InputError(f"--draws must be from 1 to {MAX_DRAWS}")
@@ -47,18 +70,23 @@ def _eval(args) -> int:
         check_writable(Path(args.out))  # now, not after the run
     user_catalog.apply(args)
     cases = eval_cases(Path(args.corpus))
-    grounding = trained().grounding
+    learned = _learned(args)
+    grounding = learned.grounding
     with Progress(console=Console(stderr=True), transient=True, disable=args.quiet) as progress:
         work = partial(sweep.scored, grounding=grounding)
         results = list(sweep.sweep(work, cases, args.jobs, args.backend, progress))
     analyses = [r.analysis for r in results]
     if args.out:
-        evaluate.write_predictions(results, Path(args.out))
+        evaluate.write_predictions(results, Path(args.out), learned.policy)
     rows = evaluate.summarise(results)
+    decisions = evaluate.decision_summary(results, learned.policy)
     if args.json:
-        print(json.dumps({"corpus": args.corpus, "rows": [asdict(row) for row in rows]}))
+        print(json.dumps({"corpus": args.corpus, "rows": [asdict(row) for row in rows],
+                          "confidence": learned.policy.confidence,
+                          "first_decisions": [asdict(row) for row in decisions]}))
     else:
         Console().print(eval_table(rows, title=f"handover eval {args.corpus}"))
+        Console().print(decision_table(decisions, learned.policy))
     if args.modes or args.calibrate:
         _modes(args, analyses, grounding.weights)
     overall = rows[-1]  # "all", or the one type there is
@@ -105,7 +133,8 @@ def _train(args) -> int:
     console.print(f"attribute words: {len(words.words)} describing, {len(words.relation_words)} relational, "
                   f"{len(words.heads)} kind words")
     policy, _ = dialogue_calibration(args.jobs, args.backend)
-    console.print(f"choice-question gap (calibrated on simulated dialogues): {policy.choice_gap:g}")
+    console.print(f"candidate sets: conformal level {policy.confidence:g} (chosen on simulated dialogues), "
+                  f"width {policy.choice_gap:.3f}")
     return 0
 
 
@@ -145,14 +174,42 @@ def _dialogues(args) -> int:
 
 def _simulate(args) -> int:
     from agent.evaluation.simulated_user import run_episodes
-    from agent.learning.artefacts import trained
     if args.out:
         check_writable(Path(args.out))  # now, not after the run
     user_catalog.apply(args)
-    summary = run_episodes(Path(args.episodes), trained(), Path(args.out) if args.out else None,
+    summary = run_episodes(Path(args.episodes), _learned(args), Path(args.out) if args.out else None,
                            jobs=args.jobs, backend=args.backend, as_json=args.json)
     return verdict({"success": summary.success_rate, "mrr": summary.mrr,
                     "proposals": summary.mean_proposals, "questions": summary.mean_questions}, args)
+
+
+def _memory_bench(args) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+
+    from agent.dialogue.memory import MemoryWeights
+    from agent.evaluation import memory_sessions as bench
+    from agent.learning.artefacts import trained
+
+    if not 1 <= args.people <= MAX_PEOPLE:
+        raise InputError(f"--people must be from 1 to {MAX_PEOPLE}")
+    learned = trained()
+    with Progress(console=Console(stderr=True), transient=True, disable=args.quiet) as progress:
+        at = bench.setting(learned, args.seed, args.people, corpus=Path(args.corpus), progress=progress)
+        if args.calibrate:
+            result, grid = bench.calibrate(learned, at, progress)
+        else:
+            result, grid = bench.run_memory_bench(learned, MemoryWeights(), at, progress), []
+    if args.json:
+        print(json.dumps({**bench.record(result), "grid": [bench.record(b) for b in grid]}))
+        return 0
+    console = Console()
+    if grid:
+        console.print(bench.grid_table(grid, result))
+    console.print(bench.session_table(result))
+    for line in bench.summary_lines(result):
+        console.print(line)
+    return 0
 
 
 def _generalise(args) -> int:
@@ -204,6 +261,8 @@ def build_parser() -> argparse.ArgumentParser:
     chat.add_argument("--speaker", help="who is typing (default: the first user)")
     chat.add_argument("--no-sim", action="store_true", help="text only: no physics simulation")
     chat.add_argument("--sessions", help="where session logs go (default ~/.local/share/handover/sessions)")
+    chat.add_argument("--no-memory", action="store_true",
+                      help="start cold: neither use nor keep what each person meant in past sessions")
     user_catalog.add_options(chat)
     voice.add_chat_options(chat)
     chat.set_defaults(handler=_chat)
@@ -211,7 +270,7 @@ def build_parser() -> argparse.ArgumentParser:
     train = sub.add_parser("train", help="rebuild the CRF tagger, classifiers and ranker weights")
     train.add_argument("--if-needed", action="store_true",
                        help="build only what is missing or out of date (what `make` runs)")
-    sweep.add_options(train)  # the CRF grid, and the choice-gap calibration's simulated dialogues
+    sweep.add_options(train)  # the CRF grid, and the level choice's simulated dialogues
     train.set_defaults(handler=_train)
 
     ev = sub.add_parser("eval", help="slot accuracy and MRR per request type on a JSONL corpus")
@@ -228,6 +287,7 @@ def build_parser() -> argparse.ArgumentParser:
     add_json(ev)
     user_catalog.add_options(ev)
     add_thresholds(ev, {"mrr": 1, "slot": 1, "top1": 1})
+    _add_confidence(ev)
     ev.set_defaults(handler=_eval)
 
     dialogues = sub.add_parser("dialogues", help="run scripted dialogue suites (YAML)")
@@ -246,7 +306,20 @@ def build_parser() -> argparse.ArgumentParser:
     user_catalog.add_options(simulate)
     add_json(simulate)
     add_thresholds(simulate, {"success": 1, "mrr": 1}, {"proposals": math.inf, "questions": math.inf})
+    _add_confidence(simulate)
     simulate.set_defaults(handler=_simulate)
+
+    memory = sub.add_parser("memory-bench", help="simulated people over 10 sessions: MRR by session with memory")
+    memory.add_argument("--corpus", default=str(FIT_CORPUS),
+                        help="the requests (default corpora/dev/dev.jsonl): those with several acceptable objects "
+                             "make the sessions, all of them the check that memory costs no MRR")
+    memory.add_argument("--people", type=int, default=8, help="simulated people (default 8)")
+    memory.add_argument("--seed", type=int, default=0, help="who prefers what, and which requests (default 0)")
+    memory.add_argument("--calibrate", action="store_true",
+                        help="search the memory's weight and similarity floor (the grid, then the chosen one)")
+    memory.add_argument("--quiet", action="store_true", help="no progress bar")
+    add_json(memory)
+    memory.set_defaults(handler=_memory_bench)
 
     general = sub.add_parser("generalise", help="MRR on objects with derived knowledge only (leave one category out)")
     general.add_argument("corpus", nargs="?", default=str(FIT_CORPUS),

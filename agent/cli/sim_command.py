@@ -149,7 +149,8 @@ def _bench(args: argparse.Namespace) -> int:
     summary = {k: report[k] for k in ("perception_source", "handovers", "successes", "success_rate",
                                       "wilson95", "retried", "failures_by_reason",
                                       "wall_s_median", "wall_s_p90", "wall_s_median_successes",
-                                      "sim_s_median", "render_s_per_frame_median", "perception",
+                                      "cpu_s_median", "sim_s_median", "render_s_per_frame_median",
+                                      "perception",
                                       "failures")}
     if args.seeds is not None:
         summary["seeds"] = args.seeds

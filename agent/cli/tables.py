@@ -5,8 +5,9 @@ import time
 
 from rich.table import Table
 
+from agent.dialogue.policy import Policy
 from agent.dialogue.session_log import SessionSummary
-from agent.evaluation.requests import TypeSummary
+from agent.evaluation.requests import DecisionSummary, TypeSummary
 
 
 def eval_table(rows: list[TypeSummary], title: str) -> Table:
@@ -50,4 +51,15 @@ def generalisation_table(result, title: str) -> Table:
     table.add_section()
     add("none: hand-written (cross-validated)", result.hand_written, "5 folds")
     add("all 41 (cross-validated)", result.derived, "5 folds")
+    return table
+
+
+def decision_table(rows: list[DecisionSummary], policy: Policy) -> Table:
+    """The first decision on each request, beside MRR: success and how often it asks."""
+    level = f"{policy.confidence:g}" if policy.confidence is not None else "uncalibrated"
+    table = Table(title=f"first decision (conformal level {level}, set width {policy.choice_gap:.3f})")
+    for column in ("type", "n", "success", "help rate", "MRR"):
+        table.add_column(column, justify="left" if column == "type" else "right")
+    for row in rows:
+        table.add_row(row.type, str(row.n), f"{row.success:.3f}", f"{row.help_rate:.3f}", f"{row.mrr:.3f}")
     return table

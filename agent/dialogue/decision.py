@@ -13,6 +13,7 @@ from sim.program import Step
 class Action(str, Enum):
     PROPOSE = "propose"            # "Do you mean the bottle, for you?"
     ASK_CHOICE = "ask_choice"      # "The bottle or the cup?"
+    ASK_OPEN = "ask_open"          # "What will you use it for?" (Decision.question)
     HAND_OVER = "hand_over"        # Grasp A to B, in the simulation
     NOTHING_FITS = "nothing_fits"  # nothing suits the request: says so, offers the closest
     GIVE_UP = "give_up"            # every candidate was turned down
@@ -51,6 +52,20 @@ class Answer:
     near: str | None = None            # ask_where: the person the object is nearest to
 
 
+class Facet(str, Enum):
+    """What an open question asks about the wanted object: catalog knowledge of the candidates."""
+    USE = "use"          # "What will you use it for?": corpora/objects.yaml uses
+    KIND = "kind"        # "What kind of thing is it?": its hypernyms
+    COLOUR = "colour"    # "What colour is it?"
+
+
+@dataclass(frozen=True)
+class OpenQuestion:
+    facet: Facet
+    candidates: tuple[str, ...]    # the conformal set it narrows, best first
+    gain: float                    # expected information gain over the candidates, bits
+
+
 @dataclass(frozen=True)
 class Missing:
     """The words named an object that is not on the table (and who has it, if it was handed over)."""
@@ -74,6 +89,7 @@ class Decision:
     dropped: tuple[str, ...] = ()  # said first: the open question a new request replaced
     passed_from: str | None = None  # Action.HAND_OVER of an object someone already had
     plan: tuple[Delivery, ...] = ()  # PROPOSE_PLAN, and the HAND_OVER that carries it out, in order
+    question: OpenQuestion | None = None  # Action.ASK_OPEN
 
     @property
     def item(self) -> str | None:

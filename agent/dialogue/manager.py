@@ -10,7 +10,9 @@ from agent.dialogue import direct_commands as commands
 from agent.dialogue import replies, spelling
 from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Turn
 from agent.dialogue.policy import Policy
+from agent.dialogue.questions import open_question
 from agent.dialogue.robot import Robot, TextOnly
+from agent.dialogue.memory import Memory, events_of
 from agent.dialogue.session_log import SessionLog
 from agent.dialogue.state import RequestState
 from agent.dialogue.world import Delivery, World
@@ -47,6 +49,7 @@ class Session:
     turns: int = 0
     last_ranking: Ranking | None = None
     log: SessionLog | None = None
+    memory: Memory | None = None   # what each person meant in past sessions; None: sessions start cold
     program: commands.Program = commands.Program()   # direct commands recorded for replay
     world: World = field(init=False)   # the table, the hand and who has what, as turns go by
 
@@ -78,11 +81,17 @@ class Learned:
     def with_choice_gap(self, gap: float) -> "Learned":
         return replace(self, policy=replace(self.policy, choice_gap=gap))
 
+    def at_confidence(self, level: float) -> "Learned":
+        """Candidate sets that hold a wanted object with probability `level` (conformal)."""
+        return replace(self, policy=self.policy.at_confidence(level))
+
     def manager(self, scene: tuple[str, ...], users: tuple[str, ...], speaker: str,
                 robot: Robot | None = None, log: SessionLog | None = None,
-                look: Callable[[], SceneView | None] | None = None) -> "DialogueManager":
+                look: Callable[[], SceneView | None] | None = None,
+                memory: Memory | None = None) -> "DialogueManager":
         """A manager over a fresh session."""
-        return DialogueManager(Session(tuple(scene), tuple(users), speaker, log=log), self, robot, look)
+        return DialogueManager(Session(tuple(scene), tuple(users), speaker, log=log, memory=memory),
+                               self, robot, look)
 
 
 class DialogueManager:
@@ -108,6 +117,8 @@ class DialogueManager:
         evidence = self.pointed_evidence(gesture) if gesture is not None else None
         spot = gesture.table_spot() if gesture is not None else None  # "put it down there"
         decided = self._decide(understanding, session.request, evidence, spot)
+        if session.memory is not None:
+            session.memory.record(session.speaker, events_of(session.request, decided.request, decided.decision))
         outcome = self._act(decided.decision)
         session.request = None if decided.closed_rr is not None else decided.request
         session.turns += 1
@@ -155,6 +166,8 @@ class DialogueManager:
             planned = self._planned(u, request)
             if planned is not None:
                 return planned
+        if request is not None and request.question is not None:
+            return self._answered_open(u, request)
         if request is None or not request.offered:
             if u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE} or (u.kind is Kind.NO_INFO and not u.item):
                 return Decided(Decision(Action.NOTHING_PENDING), request)
@@ -326,8 +339,10 @@ class DialogueManager:
             return Missing(said, world.holder(name))
         head = u.item.head
         asks_for_something = any(w.strip(",.!?").lower() in PLACEHOLDERS for w in u.text.split())
-        if (u.item.verb is None and head and head.isalpha() and head not in self.vocabulary.known
-                and not asks_for_something):  # a thing nobody here ever mentioned; not "something for my desk"
+        unheard = (u.item.verb is None and head not in self.vocabulary.known
+                   and not asks_for_something)  # a thing nobody here ever mentioned; not "something for my desk"
+        asked_where = u.act is Act.ASK_WHERE and u.reference.head_kind == "noun"  # "where are my glasses?"
+        if head and head.isalpha() and (unheard or asked_where):
             return Missing(head)
         return None
 
@@ -337,9 +352,12 @@ class DialogueManager:
         return self.session.world.table
 
     def _refine(self, u: Understanding, request: RequestState) -> Decided:
-        """"No, something sour": paper Eq. 4 with the new words; a bare "no, ..." moves on."""
+        """"No, something sour": paper Eq. 4 with the new words; a bare "no, ..." moves on. To a
+        choice, new words say which ("no, I want something sour" to "the apple, the banana or
+        the orange?"): the offers stay candidates."""
         offered = request.offered
-        request = request.rejecting(offered)
+        choice_narrowed = len(offered) > 1 and bool(u.item)
+        request = replace(request, offered=()) if choice_narrowed else request.rejecting(offered)
         request = replace(request, rejected=request.rejected | ruled_out(u.negated, self.table))
         if not u.item:
             return self._propose(request)
@@ -365,24 +383,46 @@ class DialogueManager:
         return self._propose(request)
 
     def _propose(self, request: RequestState) -> Decided:
+        """The policy's move on the request's ranking: propose, offer a choice, ask openly, say
+        nothing fits (offering the closest: the person may still want it) or give up."""
         ranking = self._ranking(request)
-        if request.offers >= self.policy.max_offers or not ranking.items:
+        if request.offers >= self.policy.max_offers:
             return Decided(Decision(Action.GIVE_UP), request, ranking, 0.0)
         # "nothing fits" judges words; an object pointed at is what the person means
-        if request.pointed is None and ranking.salience < self.policy.nothing_fits_below:
-            # say so, but offer the closest thing: the person may still want it
-            offered = self._offer(request, ranking.items[:1], ranking)
-            decision = offered.decision
-            return replace(offered, decision=Decision(Action.NOTHING_FITS, decision.items, decision.target))
-        if not request.asked_choice and len(ranking.items) > 1 and ranking.gap < self.policy.choice_gap:
-            return self._offer(request, ranking.items[:2], ranking)
-        return self._offer(request, ranking.items[:1], ranking)
+        move = self.policy.move(ranking, may_choose=not request.asked_choice,
+                                may_ask=not request.asked_open, pointed=request.pointed is not None,
+                                described=bool(request.queries))
+        if move.action is Action.GIVE_UP:
+            return Decided(Decision(Action.GIVE_UP), request, ranking, 0.0)
+        if move.action is Action.NOTHING_FITS:
+            request = request.offering(move.items)
+            return Decided(Decision(Action.NOTHING_FITS, move.items, request.target), request, ranking)
+        if move.action is Action.ASK_OPEN:
+            beliefs = dict(zip(ranking.items, ranking.probabilities))
+            question = open_question(move.items, tuple(beliefs[i] for i in move.items), self.catalog)
+            request = request.asking(question)
+            return Decided(Decision(Action.ASK_OPEN, move.items, request.target, question=question),
+                           request, ranking)
+        return self._offer(request, move.items, ranking)
 
     @staticmethod
     def _offer(request: RequestState, items: tuple[str, ...], ranking: Ranking) -> Decided:
         request = request.offering(items, choice=len(items) > 1)
         action = Action.ASK_CHOICE if len(items) > 1 else Action.PROPOSE
         return Decided(Decision(action, items, request.target), request, ranking)
+
+    def _answered_open(self, u: Understanding, request: RequestState) -> Decided:
+        """The answer to an open question: more words about the wanted object ("to play
+        outside"), or words that name one object, which is then offered; a bare yes or no adds
+        nothing, and the best guess is put forward."""
+        request = replace(request, target=u.target or request.target)
+        if not u.item or u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE}:
+            return self._propose(request.answered(None))
+        request = request.answered(query_of(u))
+        by_name = named(u.item.words, self.table) - request.rejected
+        if len(by_name) == 1:
+            return self._offer(request, tuple(by_name), self._ranking(request))
+        return self._propose(request)
 
     @staticmethod
     def _accept(request: RequestState, item: str) -> Decided:
@@ -414,8 +454,10 @@ class DialogueManager:
     # -- rank ---------------------------------------------------------------------------------
     def _ranking(self, request: RequestState) -> Ranking:
         session = self.session
+        memory = session.memory
+        prior = memory.prior(session.speaker, request.queries, self.table) if memory is not None else None
         return ground(request.queries, self.table, self.grounding, session.speaker, self.look,
-                      request.rejected, request.pointed)
+                      request.rejected, request.pointed, prior)
 
     # -- act ----------------------------------------------------------------------------------
     def _command_context(self, request: RequestState | None, spot) -> commands.Context:

@@ -1,27 +1,110 @@
-"""When to ask instead of guess, and when to say nothing fits: thresholds calibrated on data."""
+"""When to ask instead of guess, and when to say nothing fits: thresholds calibrated on data.
+
+The candidate set is a split conformal prediction set (Ren et al. 2023, "Robots that ask for
+help"): an object's nonconformity is how far it trails the best object, in standardised score
+units; on the dev requests, the nonconformity of the closest acceptable object is recorded, and
+its finite-sample quantile at the chosen level is the set's width. A set of one object is
+proposed, a small one offered as a choice, a larger one narrowed by an open question.
+"""
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass
+import math
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
+from agent.dialogue.decision import Action
+from grounding.ranking import Ranking
 from grounding.store import write_atomic
 
 MAX_OFFERS = 6
+MAX_CHOICE = 3  # a choice question names at most this many objects; more is asked openly
+
+
+def conformal_width(nonconformity: tuple[float, ...], level: float) -> float:
+    """The split-conformal threshold: the ceil((n + 1) * level)-th smallest calibration score
+    (infinite when there are too few scores for the level)."""
+    n = len(nonconformity)
+    k = math.ceil((n + 1) * level)
+    return sorted(nonconformity)[k - 1] if 1 <= k <= n else math.inf
+
+
+def nonconformity(ranking: Ranking, wanted: tuple[str, ...]) -> float:
+    """How far the closest wanted object trails the best one (standardised score units; a set
+    at least that wide holds it). Infinite when no wanted object is ranked at all."""
+    trailing = [ranking.salience - score for item, score in zip(ranking.items, ranking.scores) if item in wanted]
+    return round(min(trailing), 6) if trailing else math.inf
+
+
+@dataclass(frozen=True)
+class Opening:
+    """A request's first ranking, as the report sees it: how far what is wanted trails the best
+    object (its conformal score), and how far the best leads the runner-up."""
+    nonconformity: float
+    lead: float
+
+
+@dataclass(frozen=True)
+class Move:
+    """What the policy makes of one ranking: the action and the objects it puts forward
+    (for an open question, the candidates it narrows), best first."""
+    action: Action
+    items: tuple[str, ...]
 
 
 @dataclass(frozen=True)
 class Policy:
     # Scores are standardised over the catalog (see grounding.ranking.standardise).
-    # Ask "The A or the B?" when the best object is ahead of the runner-up by less than this.
+    # The candidate set: the best object and every object behind it by at most this.
     choice_gap: float = 0.1
     # Say nothing fits (and offer the closest anyway) when the best object scores below this.
     nothing_fits_below: float = float("-inf")
     max_offers: int = MAX_OFFERS
+    confidence: float | None = None         # the level choice_gap is the conformal width at
+    nonconformity: tuple[float, ...] = ()   # dev requests: how far the closest acceptable object trailed
+
+    def at_confidence(self, level: float) -> "Policy":
+        """The policy whose candidate sets hold a wanted object with probability `level`."""
+        if not self.nonconformity:
+            raise ValueError("this policy has no conformal calibration")
+        return replace(self, confidence=level, choice_gap=conformal_width(self.nonconformity, level))
+
+    def within(self, trailing: float) -> bool:
+        """Whether an object that trails the best by this much is in the candidate set."""
+        return trailing <= self.choice_gap
+
+    def candidates(self, ranking: Ranking) -> tuple[str, ...]:
+        """The conformal prediction set, best first."""
+        return tuple(item for item, score in zip(ranking.items, ranking.scores) if self.within(ranking.salience - score))
+
+    def move(self, ranking: Ranking, may_choose: bool = True, may_ask: bool = True,
+             pointed: bool = False, described: bool = True) -> Move:
+        """The decision a ranking calls for. `may_choose` / `may_ask`: no choice / open question
+        was asked yet; `pointed`: a pointing gesture says what the person means, so "nothing
+        fits" does not apply; `described`: words said what is wanted (not "give me this" alone)."""
+        if not ranking.items:
+            return Move(Action.GIVE_UP, ())
+        if pointed and not described:  # the set's width is calibrated on words, and none were said
+            return Move(Action.PROPOSE, ranking.items[:1])
+        if not pointed and ranking.salience < self.nothing_fits_below:
+            return Move(Action.NOTHING_FITS, ranking.items[:1])
+        candidates = self.candidates(ranking)
+        if len(candidates) == 1:
+            return Move(Action.PROPOSE, candidates)
+        if len(candidates) > MAX_CHOICE and may_ask:
+            return Move(Action.ASK_OPEN, candidates)
+        if may_choose:
+            return Move(Action.ASK_CHOICE, candidates[:MAX_CHOICE])
+        return Move(Action.PROPOSE, candidates[:1])
 
     def save(self, path: Path) -> None:
         write_atomic(path, json.dumps(asdict(self), indent=2).encode())
 
     @classmethod
     def load(cls, path: Path) -> "Policy":
-        return cls(**json.loads(path.read_text()))
+        return cls.of(json.loads(path.read_text()))
+
+    @classmethod
+    def of(cls, record: dict) -> "Policy":
+        """A policy from its JSON record (lists back to tuples)."""
+        return cls(**{**record, "nonconformity": tuple(record.get("nonconformity", ()))})

@@ -1,7 +1,7 @@
 """What the agent says, and what a turn leaves in the session log."""
 from __future__ import annotations
 
-from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Refusal
+from agent.dialogue.decision import Action, Answer, Decision, Facet, Missing, Outcome, Refusal
 from agent.dialogue.state import RequestState
 from nlu import Understanding
 from nlu.understanding import Act
@@ -12,10 +12,18 @@ def person(user: str | None, speaker: str) -> str:
     return "you" if user is None or user == speaker else user
 
 
+OPEN_QUESTIONS = {
+    Facet.USE: "What will you use it for?",
+    Facet.KIND: "What kind of thing is it?",
+    Facet.COLOUR: "What colour is it?",
+}
+
+
 def question(decision: Decision, speaker: str) -> str:
+    if decision.action is Action.ASK_OPEN:
+        return f"A few things here could do. {OPEN_QUESTIONS[decision.question.facet]}"
     if decision.action is Action.ASK_CHOICE:
-        a, b = decision.items[:2]
-        return f"Which one: the {a} or the {b}?"
+        return f"Which one: {' or '.join(listed(decision.items).rsplit(' and ', 1))}?"
     return f"Do you mean the {decision.item}, for {person(decision.target, speaker)}?"
 
 
@@ -48,7 +56,7 @@ def _reply(decision: Decision, u: Understanding, outcome: Outcome | None, speake
     action = decision.action
     if action is Action.PROPOSE and decision.missing is not None:
         return f"The closest by use is the {decision.item}: shall I hand it to {person(decision.target, speaker)}?"
-    if action in {Action.PROPOSE, Action.ASK_CHOICE}:
+    if action in {Action.PROPOSE, Action.ASK_CHOICE, Action.ASK_OPEN}:
         return question(decision, speaker)
     if action is Action.NOT_HERE:
         return "Nothing else here does the same job. What else can I get you?"
@@ -92,6 +100,8 @@ def _reply(decision: Decision, u: Understanding, outcome: Outcome | None, speake
 
 def _open_question(request: RequestState | None, speaker: str) -> str:
     """The question still open, asked again ("" when none is)."""
+    if request is not None and request.question is not None:
+        return OPEN_QUESTIONS[request.question.facet]
     pending = request.offered if request else ()
     if not pending:
         return ""

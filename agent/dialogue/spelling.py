@@ -18,7 +18,7 @@ from rapidfuzz.distance import OSA
 from grounding.catalog import load_catalog
 from grounding.embeddings import word_vectors
 from nlu.model import NluModel
-from nlu.understanding import ItemWords, Understanding
+from nlu.understanding import Understanding
 
 MIN_LENGTH = 5        # shorter words are one edit from too many others ("cap", "cup")
 LONG_WORD = 9         # from this length two edits are still a misspelling
@@ -57,15 +57,19 @@ def vocabulary(model: NluModel) -> Vocabulary:
 
 def corrected(u: Understanding, vocabulary: Vocabulary) -> Understanding:
     """The understanding with misspelt item words read as the object words they are closest to."""
-    fixes = {w: _closest(w, vocabulary) for w in u.item.words}
+    item = u.item
+    # the lemma first ("bananna"), then the word as typed: an unknown "sissors" is lemmatised
+    # to "sissor", two edits from "scissors" where the typed word is one
+    typed = dict(zip(item.words, item.said))
+    fixes = {w: _closest(w, vocabulary) or _closest(typed.get(w, w), vocabulary) for w in item.words}
     fixes = {w: fix for w, fix in fixes.items() if fix is not None}
     if not fixes:
         return u
-    item = u.item
-    phrase = " ".join(fixes.get(w, w) for w in item.phrase.split())
-    return replace(u, item=ItemWords(tuple(fixes.get(w, w) for w in item.words),
-                                     tuple(fixes.get(w, w) for w in item.lemmas), phrase,
-                                     fixes.get(item.head, item.head), item.verb))
+    typed_fixes = {typed.get(w, w): fix for w, fix in fixes.items()}
+    phrase = " ".join(fixes.get(w, typed_fixes.get(w, w)) for w in item.phrase.split())
+    return replace(u, item=replace(item, words=tuple(fixes.get(w, w) for w in item.words),
+                                   lemmas=tuple(fixes.get(w, w) for w in item.lemmas), phrase=phrase,
+                                   head=fixes.get(item.head, item.head)))
 
 
 def _closest(word: str, vocabulary: Vocabulary) -> str | None:

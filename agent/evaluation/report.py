@@ -6,8 +6,9 @@ Writes DIR/index.html and DIR/report.md (the same content) and the PNG plots the
 relative path: RR distributions per request type (li2021 Fig. 3, ours vs the MiniLM sentence
 baseline), scenario-specific MRR grouped by category (Fig. 4), slot accuracy (Eq. 5) per type,
 proposals / turns per simulated episode, ranker vs baseline MRR per type, the confusion
-matrices of the NLU's two classifiers, the clarification trade-off curve, and a table
-against the paper's published numbers.
+matrices of the NLU's two classifiers, the clarification trade-off against the conformal
+level, the candidate sets' coverage and help rate, and a table against the paper's published
+numbers.
 
 The lead wires `register(subparsers)` into agent/cli.py; the handler returns the exit code and
 raises agent.evaluation.cases.InputError for missing or bad input files (cli.main prints it, exit 2).
@@ -16,14 +17,16 @@ from __future__ import annotations
 
 import html
 import io
+import re
 import statistics
 import time
-from collections import defaultdict
+from collections import Counter, defaultdict
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from agent.dialogue.decision import Action
 from agent.dialogue.manager import Learned
 from agent.dialogue.session_log import list_sessions
 from agent.evaluation import requests as evaluate
@@ -31,10 +34,13 @@ from agent.evaluation import simulated_user as simulate
 from agent.evaluation.cases import InputError, eval_cases, json_lines
 from agent.evaluation.classifiers import classifier_confusions
 from agent.evaluation.simulated_user import run_episode
+from agent.evaluation.suites import load_suites, run_dialogues
 from grounding.catalog import load_catalog
 from grounding.store import CORPORA_DIR, check_writable, write_atomic
+from nlu.understanding import Act
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
+DEFAULT_DIALOGUES = (str(CORPORA_DIR / "dialogues"), str(CORPORA_DIR / "held_out"))
 TYPES = ("clear", "vague", "feeling", "unseen")
 # li2021 Sec. 4: MRR (Eq. 6-7) and slot accuracy (Eq. 5) per instruction type.
 PAPER_MRR = {"clear": 0.776, "vague": 0.572, "feeling": 0.567, "all": 0.617, "unseen": 0.483}
@@ -266,17 +272,91 @@ def plot_episodes(records: list[dict], out: Path) -> str:
 
 
 def plot_trade_off(table: list, chosen: float, out: Path) -> str:
+    """The simulated dev dialogues against the conformal level (fitting.LevelTradeOff rows)."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
-    ax.plot([t.question_rate for t in table], [t.mean_proposals for t in table], "o-",
-            color=OURS, ms=3)
-    best = min(table, key=lambda t: abs(t.gap - chosen))
-    ax.scatter([best.question_rate], [best.mean_proposals], s=80, color=PAPER, zorder=3,
-               label=f"calibrated gap {chosen:g}")
-    ax.set_xlabel("choice questions per dialogue")
-    ax.set_ylabel("mean proposals to the goal")
+    levels = [t.level for t in table]
+    for key, label, colour in (("mean_turns", "turns of the person", "#2980b9"),
+                               ("mean_proposals", "proposals", OURS), ("question_rate", "questions", BASE)):
+        ax.plot(levels, [getattr(t, key) for t in table], "o-", ms=3, color=colour, label=label)
+    ax.axvline(chosen, color=PAPER, lw=1, ls="--", label=f"chosen level {chosen:g}")
+    ax.set_xlabel("conformal level")
+    ax.set_ylabel("per dialogue")
     ax.legend(fontsize=8)
     return _save(fig, out, "trade_off.png")
+
+
+COVERAGE_LEVELS = (0.8, 0.85, 0.9, 0.925, 0.95, 0.96, 0.97, 0.98, 0.99)
+
+
+@dataclass(frozen=True)
+class CoverageRow:
+    """At one conformal level: per set of requests, the share whose candidate set holds a wanted
+    object (coverage) and the share whose set has more than one object (help rate)."""
+    level: float
+    width: float
+    coverage: dict[str, float]
+    help_rate: dict[str, float]
+
+
+def coverage_rows(policy, named: dict[str, list]) -> list[CoverageRow]:
+    """`named`: each set's Openings (the calibration set included, under its own name)."""
+    rows = []
+    for level in COVERAGE_LEVELS:
+        at = policy.at_confidence(level)
+        rows.append(CoverageRow(level, at.choice_gap,
+                                {k: float(np.mean([at.within(o.nonconformity) for o in v])) for k, v in named.items() if v},
+                                # a question is asked when the runner-up is in the set too
+                                {k: float(np.mean([at.within(o.lead) for o in v])) for k, v in named.items() if v}))
+    return rows
+
+
+def plot_coverage(rows: list[CoverageRow], chosen: float, out: Path) -> str:
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
+    levels = [r.level for r in rows]
+    for name in rows[0].coverage:
+        axes[0].plot(levels, [r.coverage[name] for r in rows], "o-", ms=3, label=name)
+        axes[1].plot(levels, [r.help_rate[name] for r in rows], "o-", ms=3, label=name)
+    axes[0].plot(levels, levels, ":", color=BASE, label="the level")
+    axes[0].set_ylabel("coverage")
+    axes[1].set_ylabel("help rate (set of 2 or more)")
+    for ax in axes:
+        ax.axvline(chosen, color=PAPER, lw=1, ls="--")
+        ax.set_xlabel("conformal level")
+        ax.legend(fontsize=7)
+    return _save(fig, out, "coverage.png")
+
+
+def asking_sections(learning: "Learning", results: list, openings: dict[str, list], out: Path) -> list[Section]:
+    """The conformal candidate sets: the level's trade-off on the dev dialogues, and coverage
+    and help rate against the level."""
+    policy, levels = learning.learned.policy, list(learning.trade_off)
+    named = {"dev requests (calibration)": [r.opening() for r in results if r.type != "unseen"],
+             "unseen requests": [r.opening() for r in results if r.type == "unseen"], **openings}
+    rows = coverage_rows(policy, named)
+    names = [k for k in named if named[k]]
+    return [
+        Section(
+            "Clarification trade-off",
+            "The simulated dev dialogues (corpora/episodes/dev.jsonl) at each conformal level: the person's "
+            "turns (the opening and every answer), proposals (a choice question counts as one) and "
+            "questions (choice and open). The default level is the one with the fewest "
+            f"turns: {policy.confidence:g}.",
+            image=plot_trade_off(levels, policy.confidence, out),
+            table=(["level", "set width", "success", "turns", "proposals", "questions"],
+                   [[f"{t.level:g}", _f(t.width), str(t.successes), _f(t.mean_turns), _f(t.mean_proposals),
+                     _f(t.question_rate)] for t in levels])),
+        Section(
+            "Coverage and help rate of the candidate sets",
+            "Split conformal sets calibrated on the dev requests (a set covers when it holds one acceptable "
+            "object; for an episode, its goal), on the first ranking of each request. Help rate: the share "
+            "whose set has two objects or more (a question is asked).",
+            image=plot_coverage(rows, policy.confidence, out),
+            table=(["level", "width", *[f"coverage: {n}" for n in names], *[f"help: {n}" for n in names]],
+                   [[f"{r.level:g}", _f(r.width), *[_f(r.coverage[n]) for n in names],
+                     *[_f(r.help_rate[n]) for n in names]] for r in rows])),
+    ]
 
 
 def plot_sessions(rrs: list[float], out: Path) -> str:
@@ -289,6 +369,37 @@ def plot_sessions(rrs: list[float], out: Path) -> str:
     ax.set_xlabel("RR of closed requests in chat sessions")
     ax.set_ylabel("requests")
     return _save(fig, out, "sessions_rr.png")
+
+
+def plot_memory_sessions(bench, out: Path) -> str:
+    """MRR by session index for the simulated people, with memory and without (memory_sessions.MemoryBench)."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(5.5, 3.4))
+    sessions = range(1, len(bench.curve.with_memory) + 1)
+    ax.plot(sessions, bench.curve.with_memory, "o-", ms=4, color=OURS, label="with memory")
+    ax.plot(sessions, bench.curve.without, "o--", ms=4, color=BASE, label="without memory")
+    ax.set_xticks(list(sessions))
+    ax.set_xlabel("session")
+    ax.set_ylabel("MRR of the session's dialogues")
+    ax.set_title(f"{bench.people} simulated people with private preferences", fontsize=9)
+    ax.legend(fontsize=8)
+    return _save(fig, out, "memory_sessions.png")
+
+
+def memory_section(bench, out: Path) -> Section:
+    first, last = bench.curve.with_memory[0], bench.curve.with_memory[-1]
+    return Section(
+        "Memory of each person: MRR by session",
+        f"{bench.people} simulated people (seed {bench.seed}), each with a private order of preference over the "
+        f"catalog, make {bench.requests_per_session} of the dev requests with several acceptable objects a "
+        f"session, over {len(bench.curve.with_memory)} sessions (`handover memory-bench`; weight "
+        f"{bench.weights.weight:g}, similarity floor {bench.weights.floor:g}). MRR session 1 {first:.3f}, "
+        f"session 10 {last:.3f} (without memory {bench.curve.without[-1]:.3f}). New people: "
+        f"{bench.new_people_mrr:.3f} with memory, {bench.new_people_without:.3f} without. Dev requests ranked "
+        f"with each person's memory: MRR {bench.dev_mrr:.4f} against {bench.dev_without:.4f} without.",
+        image=plot_memory_sessions(bench, out),
+        table=(["session", "with memory", "without"],
+               [[str(i), _f(a), _f(b)] for i, (a, b) in enumerate(zip(bench.curve.with_memory, bench.curve.without), 1)]))
 
 
 def plot_confusion(confusion, out: Path) -> str:
@@ -314,6 +425,113 @@ def plot_confusion(confusion, out: Path) -> str:
     return _save(fig, out, f"confusion_{confusion.name.replace(' ', '_')}.png")
 
 
+# ---- conversation: turns by dialogue act, pass rate per point ---------------------------------
+
+POINT = re.compile(r"^(p\d+)-")   # a conversation dialogue's name starts with the issue's point
+
+
+@dataclass(frozen=True)
+class ActRow:
+    """The turns understood as one dialogue act, and how the agent handled them."""
+    act: Act
+    turns: int
+    handled: tuple[tuple[Action, int], ...]   # the decisions' actions, most frequent first
+
+
+@dataclass(frozen=True)
+class PointRate:
+    """One suite file's dialogues of one point: how many passed, and how many of their turns."""
+    suite: str
+    point: str
+    dialogues: int
+    dialogues_passed: int
+    turns: int
+    turns_passed: int
+
+
+def _run_dialogues(dialogues: list, learned: Learned, progress) -> list:
+    task = progress.add_task("running dialogue suites", total=len(dialogues)) if progress else None
+    results = []
+    for result in run_dialogues(dialogues, learned=learned):
+        results.append(result)
+        if progress:
+            progress.advance(task)
+    return results
+
+
+def turns_by_act(results: list) -> list[ActRow]:
+    """Every turn the suites ran, by the act understood, with the actions it led to."""
+    counts: dict[Act, Counter] = defaultdict(Counter)
+    for result in results:
+        for turn in result.transcript:
+            counts[turn.understanding.act][turn.decision.action] += 1
+    return [ActRow(act, sum(counts[act].values()), tuple(counts[act].most_common())) for act in Act if act in counts]
+
+
+def _suite_name(path: Path) -> str:
+    try:
+        return str(path.resolve().relative_to(CORPORA_DIR.resolve()))
+    except ValueError:
+        return str(path)
+
+
+def point_rates(results: list) -> list[PointRate]:
+    """Per suite file and point ("p6-..."): a turn passes when it met its expectation; the turns
+    after a failed one are not run, and count as failed."""
+    groups: dict[tuple[str, str], list] = defaultdict(list)
+    for result in results:
+        point = POINT.match(result.dialogue.name)
+        if point:
+            groups[(_suite_name(result.dialogue.file), point.group(1))].append(result)
+    return [PointRate(suite, point, len(rs), sum(r.passed for r in rs), sum(len(r.dialogue.turns) for r in rs),
+                      sum(len(r.dialogue.turns) if r.passed else r.failed_turn - 1 for r in rs))
+            for (suite, point), rs in sorted(groups.items(), key=lambda g: (g[0][0], int(g[0][1][1:])))]
+
+
+def plot_acts(rows: list[ActRow], out: Path) -> str:
+    plt = _plt()
+    actions = [a for a in Action if any(a is b for r in rows for b, _ in r.handled)]
+    fig, ax = plt.subplots(figsize=(8, 0.35 * len(rows) + 1.6))
+    left = np.zeros(len(rows))
+    colours = plt.get_cmap("tab20")
+    for k, action in enumerate(actions):
+        widths = np.array([dict(r.handled).get(action, 0) for r in rows], dtype=float)
+        ax.barh([r.act.value for r in rows], widths, left=left, color=colours(k % 20), label=action.value)
+        left += widths
+    ax.invert_yaxis()
+    ax.set_xlabel("turns")
+    ax.legend(fontsize=7, ncol=2, loc="lower right")
+    return _save(fig, out, "acts.png")
+
+
+def conversation_sections(results: list, out: Path) -> list[Section]:
+    """Turns by dialogue act and how each was handled, over the suites run; and the pass rate
+    per point of the conversation suites (the untuned set's among them)."""
+    rows = turns_by_act(results)
+    suites = sorted({_suite_name(r.dialogue.file) for r in results})
+    sections = [Section(
+        "Turns by dialogue act",
+        f"{sum(r.turns for r in rows)} turns of {len(results)} scripted dialogues ({len(suites)} suite files: "
+        f"{', '.join(suites)}), by the dialogue act the classifier understood, and the actions the agent "
+        "decided on them. A dialogue stops at its first failed turn.",
+        image=plot_acts(rows, out) if rows else None,
+        table=(["act", "turns", "handled as"],
+               [[r.act.value, str(r.turns), ", ".join(f"{a.value} {n}" for a, n in r.handled)] for r in rows]))]
+    rates = point_rates(results)
+    if rates:
+        sections.append(Section(
+            "Conversation suites: pass rate per point",
+            "Dialogues named by issue 14's point (p1 dialogue acts, p2 the world kept, p3 a new request while a "
+            "question is open, p4 several requests at once, p5 objects not on the table, p6 people, p7 handing "
+            "over without asking). held_out/conversation_b.yaml was written before the code that handles it "
+            "and never tuned on; held_out/conversation.yaml was seen while building; dialogues/ is developed "
+            "against.",
+            table=(["suite", "point", "dialogues passed", "turns passed", "turn pass rate"],
+                   [[p.suite, p.point, f"{p.dialogues_passed}/{p.dialogues}", f"{p.turns_passed}/{p.turns}",
+                     _f(p.turns_passed / p.turns)] for p in rates])))
+    return sections
+
+
 def _session_rrs(directory: Path) -> tuple[list[float], int]:
     if not directory.is_dir():
         raise InputError(f"{directory}: no such directory")
@@ -326,13 +544,15 @@ class Learning:
     """What the report says of the learned parameters (agent/learning builds them)."""
     learned: Learned
     cv_mrr: dict[str, float]          # the ranker's cross-validated MRR per type
-    trade_off: tuple                  # the choice-gap calibration curve (fitting.DialogueTradeOff)
+    trade_off: tuple                  # the simulated dev dialogues at each level (fitting.LevelTradeOff)
 
 
 def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: Path | None = None,
-                 sessions: Path | None = None, progress=None) -> Report:
+                 sessions: Path | None = None, progress=None, memory=None,
+                 dialogues: tuple[Path, ...] = ()) -> Report:
     started = time.perf_counter()
     loaded = [(Path(p), eval_cases(Path(p))) for p in corpora]   # all errors before any work
+    dialogue_list = load_suites(list(dialogues)) if dialogues else []
     episode_list, episode_results = read_episodes(episodes) if episodes else ([], [])
     session_data = _session_rrs(sessions) if sessions else None
     try:
@@ -370,7 +590,7 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
         "Summary",
         f"Corpora: {names} ({len(results)} instructions). Ranker cross-validated MRR: "
         + ", ".join(f"{t} {v:.3f}" for t, v in learning.cv_mrr.items())
-        + f". Policy: choice gap {policy.choice_gap:g}, nothing-fits floor "
+        + f". Policy: conformal level {policy.confidence:g} (set width {policy.choice_gap:.3f}), nothing-fits floor "
           f"{policy.nothing_fits_below:.3f}, at most {policy.max_offers} offers. "
           "Note: the MRR below is in-sample on dev (the weights were fitted on it); "
           "unseen is held out."))
@@ -416,15 +636,8 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
             image=plot_confusion(confusion, out)))
         tick()
 
-    table = learning.trade_off
-    report.sections.append(Section(
-        "Clarification trade-off",
-        "Choice questions vs proposals needed, over the simulated dev dialogues "
-        "(corpora/episodes/dev.jsonl), as the choice gap grows from 0 to 1 standardised score "
-        "units; a choice question counts as a proposal. The gap is calibrated on this curve.",
-        image=plot_trade_off(table, policy.choice_gap, out),
-        table=(["gap", "questions per dialogue", "mean proposals"],
-               [[f"{t.gap:g}", _f(t.question_rate), _f(t.mean_proposals)] for t in table])))
+    openings = {f"episodes {episodes.name}": simulate.openings(episode_list, learned)} if episode_list else {}
+    report.sections += asking_sections(learning, results, openings, out)
     tick()
 
     if episode_results:
@@ -452,6 +665,10 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
             report.sections.append(Section("Chat sessions",
                                            f"{count} sessions in {sessions}; no closed requests."))
     tick()
+    if memory is not None:  # a memory_sessions.MemoryBench
+        report.sections.append(memory_section(memory, out))
+    if dialogue_list:
+        report.sections += conversation_sections(_run_dialogues(dialogue_list, learned, progress), out)
     report.sections.append(Section(
         "Run", f"Generated {time.strftime('%Y-%m-%d %H:%M:%S')} in "
                f"{time.perf_counter() - started:.1f} s."))

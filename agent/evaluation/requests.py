@@ -6,11 +6,14 @@ import json
 import zlib
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Mapping
 
 import numpy as np
 from rich.progress import Progress
 
+from agent.dialogue.decision import Action
 from agent.dialogue.manager import opening_request, query_of
+from agent.dialogue.policy import Move, Opening, Policy, nonconformity
 from agent.dialogue.state import RequestState
 from agent.dialogue.world_view import layout_view, seen_layout
 from agent.evaluation.cases import EvalCase
@@ -27,6 +30,7 @@ from nlu.parse import AHEAD_BATCH, parse, parse_ahead
 from nlu.understand import clean
 
 MAX_KEYWORDS = 3
+TYPE_ORDER = ("clear", "vague", "feeling", "unseen")
 
 
 @dataclass(frozen=True)
@@ -58,19 +62,29 @@ class CaseResult:
     baseline_rr: float
     item_ok: bool
     place_ok: bool
+    ranked: Ranking | None = None    # the grounding's ranking, with its scores
+
+    def opening(self) -> Opening:
+        """The ranking's conformal score and lead (any acceptable object is what is wanted)."""
+        return Opening(nonconformity(self.ranked, self.analysis.case.expected), self.ranked.gap)
+
+    def first_move(self, policy: Policy) -> Move:
+        """What the dialogue manager would do first with this request under `policy`."""
+        return policy.move(self.ranked, pointed=self.analysis.request.pointed is not None)
 
     @property
     def type(self) -> str:
         return self.analysis.case.type or "untyped"
 
-    def record(self) -> dict:
+    def record(self, policy: Policy) -> dict:
         u, case = self.analysis.understanding, self.analysis.case
+        move = self.first_move(policy)
         return {"id": case.id, "type": case.type or (u.request_type.value if u.request_type else None),
                 "item_words": list(u.item.words[:MAX_KEYWORDS]),
                 "target": u.target or case.speaker, "ranking": list(self.ranking),
                 "rr": round(self.rr, 4), "baseline_rr": round(self.baseline_rr, 4),
                 "predicted_type": u.request_type.value if u.request_type else None,
-                "kind": u.kind.value}
+                "kind": u.kind.value, "decision": move.action.value, "offered": list(move.items)}
 
 
 @lru_cache(maxsize=4096)
@@ -117,11 +131,13 @@ def _pointed(case: EvalCase) -> Evidence | None:
     return pointed(view.point(case.speaker, case.gesture, rng), view.objects)
 
 
-def ranking_of(analysis: Analysis, model: GroundingModel) -> Ranking:
-    """The case's ranking: the one grounding function, over the request the manager opens."""
+def ranking_of(analysis: Analysis, model: GroundingModel, person_prior: Mapping[str, float] | None = None) -> Ranking:
+    """The case's ranking: the one grounding function, over the request the manager opens
+    (shifted by what the speaker meant before, when given)."""
     case, request = analysis.case, analysis.request
     return ground(request.queries, case.scene, model, case.speaker,
-                  lambda: seen_layout(case.scene, case.users, case.seed), request.rejected, request.pointed)
+                  lambda: seen_layout(case.scene, case.users, case.seed), request.rejected, request.pointed,
+                  person_prior)
 
 
 def reciprocal_rank(order: list[str], expected: tuple[str, ...]) -> float:
@@ -131,7 +147,8 @@ def reciprocal_rank(order: list[str], expected: tuple[str, ...]) -> float:
 def score(analysis: Analysis, model: GroundingModel) -> CaseResult:
     """The case's ranking and its numbers."""
     case, u = analysis.case, analysis.understanding
-    order = list(ranking_of(analysis, model).items)
+    ranked = ranking_of(analysis, model)
+    order = list(ranked.items)
     order += [n for n in case.scene if n not in order]  # ruled-out objects go last
     baseline = analysis.baseline
     baseline_order = [case.scene[i] for i in np.argsort(-baseline, kind="stable")]
@@ -141,7 +158,7 @@ def score(analysis: Analysis, model: GroundingModel) -> CaseResult:
     item_ok = bool(gold & extracted) if case.item_words else True
     place_ok = (u.target or case.speaker) == (case.target or case.speaker)
     return CaseResult(analysis, tuple(order), reciprocal_rank(order, case.expected),
-                      reciprocal_rank(baseline_order, case.expected), item_ok, place_ok)
+                      reciprocal_rank(baseline_order, case.expected), item_ok, place_ok, ranked)
 
 
 @dataclass(frozen=True)
@@ -156,16 +173,17 @@ class TypeSummary:
     top1: float
 
 
-def summarise(results: list[CaseResult]) -> list[TypeSummary]:
+def by_type(results: list[CaseResult]) -> list[tuple[str, list[CaseResult]]]:
+    """The results of each request type in the usual order, then all of them if types differ."""
     groups: dict[str, list[CaseResult]] = {}
     for result in results:
         groups.setdefault(result.type, []).append(result)
-    order = ["clear", "vague", "feeling", "unseen"]
-    names = sorted(groups, key=lambda t: (order.index(t) if t in order else len(order), t))
-    rows = [_row(name, groups[name]) for name in names]
-    if len(groups) > 1:
-        rows.append(_row("all", results))
-    return rows
+    names = sorted(groups, key=lambda t: (TYPE_ORDER.index(t) if t in TYPE_ORDER else len(TYPE_ORDER), t))
+    return [(name, groups[name]) for name in names] + ([("all", results)] if len(groups) > 1 else [])
+
+
+def summarise(results: list[CaseResult]) -> list[TypeSummary]:
+    return [_row(name, group) for name, group in by_type(results)]
 
 
 def _row(name: str, results: list[CaseResult]) -> TypeSummary:
@@ -180,5 +198,31 @@ def _row(name: str, results: list[CaseResult]) -> TypeSummary:
         top1=sum(r.rr == 1.0 for r in results) / n)
 
 
-def write_predictions(results: list[CaseResult], path) -> None:
-    write_atomic(path, "".join(json.dumps(r.record()) + "\n" for r in results).encode())
+QUESTIONS = frozenset({Action.ASK_CHOICE, Action.ASK_OPEN})
+
+
+@dataclass(frozen=True)
+class DecisionSummary:
+    """The first decisions of one request type: success (an acceptable object proposed, handed
+    over, or among those a question offers or narrows) and help rate (the share asked about)."""
+    type: str
+    n: int
+    success: float
+    help_rate: float
+    mrr: float
+
+
+def decision_summary(results: list[CaseResult], policy: Policy) -> list[DecisionSummary]:
+    summaries = []
+    for name, group in by_type(results):
+        moves = [r.first_move(policy) for r in group]
+        summaries.append(DecisionSummary(
+            name, len(group),
+            sum(bool(set(m.items) & set(r.analysis.case.expected)) for m, r in zip(moves, group)) / len(group),
+            sum(m.action in QUESTIONS for m in moves) / len(group),
+            sum(r.rr for r in group) / len(group)))
+    return summaries
+
+
+def write_predictions(results: list[CaseResult], path, policy: Policy) -> None:
+    write_atomic(path, "".join(json.dumps(r.record(policy)) + "\n" for r in results).encode())

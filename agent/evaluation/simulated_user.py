@@ -12,14 +12,20 @@ The simulated person says `opening`, then answers every question truthfully and 
     choice question offering the goal         -> "the <goal>" (", for <target>" if the agent's
                                                  question is for someone else)
     choice question without the goal          -> the next unused hint, then "neither"
+    open question ("What will you use it for?") -> the goal's own catalog knowledge of that
+                                                 facet: one of its uses, kinds or its colour
+                                                 (which one: by the episode's id)
 The episode succeeds when the agent hands the goal to the target within MAX_PROPOSALS
-proposals (a choice question counts as a proposal, and as a question). It fails on a wrong
-hand-over, on "nothing fits", "give up", "not understood", or anything else that ends the
-request without the goal.
+proposals (a choice question counts as a proposal, and as a question; an open question as a
+question only). It fails on a wrong hand-over, on "nothing fits", "give up", "not understood",
+or anything else that ends the request without the goal. Every utterance of the person is a
+turn: the cost of a question is the turn it takes.
 """
 from __future__ import annotations
 
 import json
+import math
+import zlib
 from dataclasses import asdict, dataclass, field
 from functools import partial
 from pathlib import Path
@@ -29,8 +35,9 @@ from rich.markup import escape
 from rich.progress import Progress
 from rich.table import Table
 
-from agent.dialogue.decision import Action, Decision
+from agent.dialogue.decision import Action, Decision, Facet, OpenQuestion
 from agent.dialogue.manager import Learned
+from agent.dialogue.memory import Memory
 from agent.evaluation.cases import (
     InputError,
     _strings,
@@ -38,8 +45,10 @@ from agent.evaluation.cases import (
     check_scene,
     json_lines,
 )
+from agent.dialogue.policy import Opening, nonconformity
+from agent.dialogue.questions import facet_values
 from agent.evaluation.sweep import each, sweep
-from grounding.catalog import load_catalog
+from grounding.catalog import Item, load_catalog
 from grounding.store import write_atomic
 
 MAX_PROPOSALS = 6
@@ -72,6 +81,11 @@ class EpisodeResult:
     @property
     def rr(self) -> float:
         return 1.0 / self.proposals if self.success and self.proposals else 0.0
+
+    @property
+    def said(self) -> int:
+        """The person's utterances: the opening and every answer."""
+        return len(self.turns)
 
     def record(self) -> dict:
         return {"id": self.id, "success": self.success, "proposals": self.proposals,
@@ -127,9 +141,24 @@ def _for(target: str, speaker: str) -> str:
     return "me" if target == speaker else target
 
 
-def run_episode(episode: Episode, learned: Learned) -> EpisodeResult:
-    """One simulated dialogue with a manager given these parameters."""
-    manager = learned.manager(episode.scene, episode.users, episode.speaker)
+def open_answer(question: OpenQuestion, goal: Item, choice: int = 0) -> str:
+    """What a person who wants `goal` answers an open question, from the goal's catalog
+    knowledge (`choice` picks among several true answers; the description when there is none)."""
+    values = facet_values(goal, question.facet)
+    if not values:
+        return goal.description
+    value = values[choice % len(values)]
+    if question.facet is Facet.USE:
+        return f"I want to {value}"
+    if question.facet is Facet.KIND:
+        return f"a {value}"
+    return f"the {value} one"
+
+
+def run_episode(episode: Episode, learned: Learned, memory: Memory | None = None) -> EpisodeResult:
+    """One simulated dialogue with a manager given these parameters (and the speaker's memory)."""
+    manager = learned.manager(episode.scene, episode.users, episode.speaker, memory=memory)
+    goal = load_catalog().item(episode.goal)
     result = EpisodeResult(episode.id, success=False)
     hints = list(episode.hints)
     text = episode.opening
@@ -147,12 +176,19 @@ def run_episode(episode: Episode, learned: Learned) -> EpisodeResult:
             elif not ok:
                 result.reason = f"hand-over failed: {turn.outcome.detail}"
             return result
-        pending = manager.session.request.offered if manager.session.request else ()
-        if action is Action.NOT_UNDERSTOOD and pending:
+        request = manager.session.request
+        pending = request.offered if request else ()
+        if action is Action.NOT_UNDERSTOOD and request is not None and request.question is not None:
+            decision = Decision(Action.ASK_OPEN, request.question.candidates, request.target,
+                                question=request.question)  # asked again: answered again
+            action = decision.action
+        elif action is Action.NOT_UNDERSTOOD and pending:
             # the agent asks its open question again: answer it again, as a person would
             decision = Decision(Action.PROPOSE if len(pending) == 1 else Action.ASK_CHOICE,
                                 pending, manager.session.request.target)
             action = decision.action
+        elif action is Action.ASK_OPEN:
+            result.questions += 1
         elif not (decision.proposes or action is Action.ASK_CHOICE):
             result.reason = action.value
             return result
@@ -163,7 +199,9 @@ def run_episode(episode: Episode, learned: Learned) -> EpisodeResult:
             result.proposals = MAX_PROPOSALS
             result.reason = f"more than {MAX_PROPOSALS} proposals"
             return result
-        if action is Action.ASK_CHOICE:
+        if action is Action.ASK_OPEN:
+            text = open_answer(decision.question, goal, zlib.crc32(episode.id.encode()))
+        elif action is Action.ASK_CHOICE:
             if episode.goal in decision.items:
                 text = f"the {episode.goal}"
                 if decision.target != episode.target:
@@ -179,6 +217,17 @@ def run_episode(episode: Episode, learned: Learned) -> EpisodeResult:
     return result
 
 
+def openings(episodes: list[Episode], learned: Learned) -> list[Opening]:
+    """Each episode's first ranking, through the dialogue manager as the person says it: how far
+    the goal trails the best object."""
+    found = []
+    for episode in episodes:
+        ranking = learned.manager(episode.scene, episode.users, episode.speaker).turn(episode.opening).ranking
+        found.append(Opening(nonconformity(ranking, (episode.goal,)), ranking.gap) if ranking and ranking.items
+                     else Opening(math.inf, 0.0))
+    return found
+
+
 @dataclass(frozen=True)
 class Summary:
     episodes: int
@@ -186,6 +235,7 @@ class Summary:
     mean_proposals: float
     mean_questions: float
     mrr: float
+    mean_turns: float = 0.0   # the person's utterances per dialogue, the opening included
 
     @property
     def success_rate(self) -> float:
@@ -199,7 +249,8 @@ def summarise(results: list[EpisodeResult]) -> Summary:
         successes=sum(r.success for r in results),
         mean_proposals=sum(r.proposals for r in results) / n if n else 0.0,
         mean_questions=sum(r.questions for r in results) / n if n else 0.0,
-        mrr=sum(r.rr for r in results) / n if n else 0.0)
+        mrr=sum(r.rr for r in results) / n if n else 0.0,
+        mean_turns=sum(r.said for r in results) / n if n else 0.0)
 
 
 def write_results(results: list[EpisodeResult], path: Path) -> None:
@@ -226,11 +277,11 @@ def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: b
                                        for _, r in failures]}))
         return summary
     table = Table(title=f"handover simulate {path}")
-    for column in ("episodes", "success rate", "mean proposals", "mean questions", "MRR"):
+    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR"):
         table.add_column(column, justify="right")
     table.add_row(str(summary.episodes), f"{summary.success_rate:.1%} ({summary.successes})",
                   f"{summary.mean_proposals:.2f}", f"{summary.mean_questions:.2f}",
-                  f"{summary.mrr:.3f}")
+                  f"{summary.mean_turns:.2f}", f"{summary.mrr:.3f}")
     console.print(table)
     if failures:
         failed = Table(title="failed episodes")

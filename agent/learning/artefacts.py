@@ -8,14 +8,15 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-from dataclasses import dataclass, replace
+from dataclasses import asdict, dataclass
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 from rich.progress import Progress
 
-from agent.dialogue import manager, world_view
+from agent.dialogue import manager, questions, world_view
+from agent.dialogue import policy as policy_module
 from agent.dialogue.manager import Learned
 from agent.dialogue.policy import Policy
 from agent.dialogue.world_view import layout_view
@@ -96,7 +97,7 @@ def _read(fingerprint: str) -> RankerModel | None:
         record = json.loads(ranker_path().read_text())
         if record["fingerprint"] != fingerprint or record["features"] != list(FEATURES):
             return None
-        return RankerModel(np.array(record["weights"]), Policy(**record["policy"]),
+        return RankerModel(np.array(record["weights"]), Policy.of(record["policy"]),
                            record["cross_validated_mrr"], record["nothing_fits_caught"])
     except (OSError, ValueError, KeyError, TypeError):
         return None
@@ -200,34 +201,40 @@ def train_all(jobs: int = 1) -> tuple[nlu_model.NluModel, RankerModel]:
 def _policy_fingerprint() -> str:
     # the simulated dialogues' outcomes also hang on how the manager decides and grounds
     return _digest(_attribute_fingerprint() + _act_fingerprint(), (FIT_EPISODES,),
-                   (fitting, simulated_user, manager, understand, ground))
+                   (fitting, simulated_user, manager, policy_module, questions, understand, ground))
+
+
+def _calibration_record(record: dict) -> tuple[Policy, tuple[fitting.LevelTradeOff, ...]]:
+    return Policy.of(record["policy"]), tuple(fitting.LevelTradeOff(**t) for t in record["levels"])
 
 
 @lru_cache(maxsize=1)
-def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> tuple[Policy, tuple[fitting.DialogueTradeOff, ...]]:
-    """The ranker's policy with its choice-question gap calibrated on the simulated dialogues
-    (on `jobs` workers when it must be), and the trade-off (mean proposals, question rate) over
-    the gaps tried."""
+def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> tuple[Policy, tuple[fitting.LevelTradeOff, ...]]:
+    """The ranker's policy with its conformal candidate sets calibrated on the dev requests and
+    the default level chosen on the simulated dev dialogues (on `jobs` workers when it must
+    be), and those dialogues' trade-off at each level tried."""
     path = cache_dir() / "policy.json"
     fingerprint = _policy_fingerprint()
     try:
         record = json.loads(path.read_text())
         if record["fingerprint"] == fingerprint:
             log.info("dialogue policy from %s", path)
-            return Policy(**record["policy"]), tuple(fitting.DialogueTradeOff(*t) for t in record["trade_off"])
+            return _calibration_record(record)
     except (OSError, ValueError, KeyError, TypeError):
         pass
     state = "missing" if not path.exists() else "out of date or unreadable"
-    log.warning("the choice-question gap is %s; calibrating it on simulated dialogues", state)
+    log.warning("the dialogue policy is %s; calibrating it on the dev requests and simulated dialogues", state)
     model = ranker()
     learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy, act_model())
     with Progress(transient=True) as progress:
-        gap, table = fitting.calibrate_choice_gap(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
-    policy = replace(model.policy, choice_gap=gap)
-    record = {"fingerprint": fingerprint, "policy": policy.__dict__,
-              "trade_off": [[t.gap, t.mean_proposals, t.question_rate] for t in table]}
+        analyses = evaluate.analyse(eval_cases(FIT_CORPUS), learned.grounding.words, progress)
+        scores = tuple(evaluate.score(a, learned.grounding).opening().nonconformity for a in analyses)
+        learned = fitting.with_nonconformity(learned, scores)
+        level, table = fitting.calibrate_confidence(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
+    policy = learned.policy.at_confidence(level)
+    record = {"fingerprint": fingerprint, "policy": asdict(policy), "levels": [asdict(t) for t in table]}
     write_atomic(path, json.dumps(record, indent=2).encode())
-    return policy, tuple(table)
+    return _calibration_record(record)
 
 
 def dialogue_policy() -> Policy:

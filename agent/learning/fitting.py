@@ -3,11 +3,12 @@
 Weights: a pairwise logistic model (an acceptable object vs. another one in the same scene).
 Honest numbers come from cross-validation grouped by sentence, so the same sentence in two
 scenes never sits on both sides of a split. The "nothing fits" floor comes from the labelled
-requests; the choice-question gap from simulated dialogues (corpora/episodes/dev.jsonl).
+requests. The candidate sets are split conformal sets calibrated on the dev requests; their
+default level comes from the simulated dev dialogues (corpora/episodes/dev.jsonl).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 
 import numpy as np
@@ -23,9 +24,6 @@ from grounding.ranking import standardise
 from nlu import model as nlu_model
 
 MAX_PAIRS_PER_CASE = 40
-# A choice question is worth asking when it saves a wrong first proposal about one time in
-# seven or more: both cost the person a turn, and a wrong guess also costs a "no".
-QUESTION_COST = 0.15
 FLOOR_QUANTILE = 0.03  # at most 3% of answerable requests would be told "nothing fits"
 
 
@@ -68,41 +66,44 @@ def standardised(analysis: Analysis, weights: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class DialogueTradeOff:
-    gap: float
+class LevelTradeOff:
+    """The simulated dev dialogues at one conformal level."""
+    level: float
+    width: float            # the candidate set's width at this level
+    successes: int
     mean_proposals: float
     question_rate: float
+    mean_turns: float
 
 
-EPISODE_GAPS = tuple(round(g, 2) for g in np.linspace(0.0, 1.0, 11))
+CONFIDENCE_LEVELS = (0.8, 0.85, 0.9, 0.925, 0.95, 0.96, 0.97, 0.98, 0.99)
 
 
-def calibrate_choice_gap(episodes, learned: Learned, progress=None, jobs: int = 1,
-                         backend: str = "loky") -> tuple[float, list[DialogueTradeOff]]:
-    """The gap from simulated dialogues, where each person wants one particular object (the
-    labelled requests accept any suitable one, so there a question rarely pays), each question
-    costing QUESTION_COST proposals. Every (gap, episode) is one case of the sweep."""
-    cases = [(gap, episode) for gap in EPISODE_GAPS for episode in episodes]
-    work = partial(each, partial(_episode_at, learned), description="calibrating the choice gap")
+def calibrate_confidence(episodes, learned: Learned, progress=None, jobs: int = 1,
+                         backend: str = "loky") -> tuple[float, list[LevelTradeOff]]:
+    """The default level: the one whose simulated dev dialogues reach the most goals in the
+    fewest turns of the person (a question costs what it costs: the turn its answer takes),
+    fewer questions breaking ties. Every (level, episode) is one case of the sweep."""
+    cases = [(level, episode) for level in CONFIDENCE_LEVELS for episode in episodes]
+    work = partial(each, partial(_episode_at, learned), description="calibrating the confidence level")
     outcomes = list(sweep(work, cases, jobs, backend, progress, warm=_models_on_disk))
     table = []
-    for i, gap in enumerate(EPISODE_GAPS):
+    for i, level in enumerate(CONFIDENCE_LEVELS):
         summary = summarise(outcomes[i * len(episodes):(i + 1) * len(episodes)])
-        table.append(DialogueTradeOff(gap, summary.mean_proposals, summary.mean_questions))
-    # widen the gap while each step's extra questions pay for themselves in proposals saved:
-    # stopping at the first step that does not keeps the choice clear of the noisy flat tail
-    chosen = table[0]
-    for wider in table[1:]:
-        saved = chosen.mean_proposals - wider.mean_proposals
-        if saved < QUESTION_COST * (wider.question_rate - chosen.question_rate):
-            break
-        chosen = wider
-    return chosen.gap, table
+        table.append(LevelTradeOff(level, learned.policy.at_confidence(level).choice_gap, summary.successes,
+                                   summary.mean_proposals, summary.mean_questions, summary.mean_turns))
+    best = min(table, key=lambda t: (-t.successes, round(t.mean_turns, 3), t.question_rate))
+    return best.level, table
 
 
 def _episode_at(learned: Learned, case):
-    gap, episode = case
-    return run_episode(episode, learned.with_choice_gap(gap))
+    level, episode = case
+    return run_episode(episode, learned.at_confidence(level))
+
+
+def with_nonconformity(learned: Learned, scores: tuple[float, ...]) -> Learned:
+    """`learned` with the conformal calibration scores of the dev requests."""
+    return replace(learned, policy=replace(learned.policy, nonconformity=tuple(sorted(scores))))
 
 
 def _models_on_disk() -> None:

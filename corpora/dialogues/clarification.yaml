@@ -1,7 +1,8 @@
-# Choice questions when the top two are close, their answers, and "nothing fits".
-# The choice dialogues set choice_gap to 1.0 (ask whenever the top two are within one catalog
-# standard deviation) to exercise the question-and-answer branch on purpose: the gap calibrated
-# on the dev set is small, since there a close runner-up is usually just as acceptable.
+# Choice questions over the candidate set, their answers, and "nothing fits".
+# choice_gap is the candidate set's width (standardised score units): the calibrated width is a
+# conformal quantile, and a set of two or three is offered as a choice, a wider one asked openly.
+# The choice dialogues set the width by hand to exercise the question-and-answer branch on purpose,
+# most to offer exactly two objects.
 - name: choice-fruit-answer-by-name
   choice_gap: 1.0
   scene: [apple, banana, book, cup]
@@ -21,7 +22,7 @@
       expect: {hands_over: apple}
 
 - name: choice-answer-names-a-third-item
-  choice_gap: 1.0
+  choice_gap: 0.1     # two offers: apple and banana lead orange by 0.15
   scene: [apple, banana, orange, book]
   turns:
     - user: Can I have some fruit?
@@ -30,7 +31,7 @@
       expect: {asks: false, says: orange}
 
 - name: choice-answer-names-unoffered-item-in-big-scene
-  choice_gap: 2.0     # the apple leads by 1.2 standard deviations: force the question to test its answer
+  choice_gap: 1.5     # two offers: apple and carrot (hot dog trails by 1.68)
   scene: [banana, apple, sandwich, orange, broccoli, carrot, hot dog, pizza, donut, cake]
   turns:
     - user: My tummy keeps rumbling
@@ -48,7 +49,7 @@
       expect: {hands_over: dog}
 
 - name: choice-pets-neither
-  choice_gap: 1.0
+  choice_gap: 0.5     # two offers: dog and cat (the bird trails by 0.75)
   scene: [bird, cat, dog, book, fork]
   turns:
     - user: I want a pet
@@ -70,7 +71,7 @@
       expect: {hands_over: banana}
 
 - name: choice-answer-plain-no
-  choice_gap: 1.0
+  choice_gap: 0.1     # two offers: apple and banana
   scene: [apple, banana, orange, book]
   turns:
     - user: Can I have some fruit?
@@ -79,7 +80,7 @@
       expect: {proposes: orange}
 
 - name: choice-answer-no-with-info
-  choice_gap: 1.0
+  choice_gap: 0.1     # two offers: apple and banana
   scene: [apple, banana, orange, book]
   turns:
     - user: I fancy some fruit
@@ -144,7 +145,7 @@
       expect: {action: nothing_fits, says: nothing else here really fits}
 
 - name: choice-answered-no-with-information
-  choice_gap: 5.0     # force the question: its "no, ..." answer is what is tested
+  choice_gap: 1.0     # a choice of three: sandwich, banana, donut
   scene: [donut, banana, sandwich, book, cup]
   turns:
     - user: Can you get me a snack?

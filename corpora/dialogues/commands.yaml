@@ -161,6 +161,7 @@
       expect: {action: execute, holds: null, says: "(2 steps"}
 
 - name: a-request-while-holding-puts-it-back-first
+  choice_gap: 0.0     # pinned: this dialogue tests putting back what the hand holds, not when to ask (a choice here is the calibrated policy's)
   sim: true
   scene: [cup, apple, book, banana, bottle]
   turns:

@@ -1,10 +1,10 @@
 # A real conversation (issue 14), the suite developed against: dialogue acts beyond request and
 # feedback, the world the agent keeps, a new request while a question is open, several requests
-# at once, and objects that are not on the table. Written by hand as people talk; none of it is
-# copied from corpora/held_out/conversation.yaml (the untuned set, never developed against) or
-# from the act classifier's training sentences (corpora/train/acts.yaml).
+# at once, objects that are not on the table, and people. Written by hand as people talk; none of
+# it is copied from corpora/held_out/ (conversation.yaml, seen since 2026-12-19, and
+# conversation_b.yaml, untuned) or from the act classifier's training sentences (corpora/train/acts.yaml).
 # Names start with the issue's point: p1 acts, p2 world, p3 new request, p4 several requests,
-# p5 objects not on the table.
+# p5 objects not on the table, p6 people.
 
 # -- p1: greetings, thanks, goodbyes, what the agent can do ---------------------------------------
 - name: p1-hello-then-thirsty
@@ -181,6 +181,7 @@
       expect: {act: ask_table, says: book}
 
 - name: p1-decline-a-proposal
+  choice_gap: 0.0     # pinned: this dialogue tests the conversation around a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [apple, orange, banana]
   turns:
     - user: I feel a bit peckish
@@ -319,12 +320,12 @@
 # -- p3: a new request while a question is open --------------------------------------------------
 - name: p3-choice-then-a-new-need
   scene: [cat, dog, bird, umbrella, apple]
-  choice_gap: 10
+  choice_gap: 1.0     # the three pets are a choice; the umbrella alone fits the new need
   turns:
     - user: I'd like a pet
       expect: {action: ask_choice}
     - user: oh, it just started raining and I have to go out
-      expect: {action: ask_choice, says: "OK, not the"}
+      expect: {proposes: umbrella, says: "OK, not the"}
     - user: the umbrella
       expect: {hands_over: umbrella}
 
@@ -338,7 +339,7 @@
 
 - name: p3-answer-by-name-still-answers
   scene: [apple, banana, book, cup]
-  choice_gap: 10
+  choice_gap: 1.0     # a choice of two (a set of more than three is asked openly)
   turns:
     - user: I fancy some fruit
       expect: {action: ask_choice}
@@ -346,6 +347,7 @@
       expect: {hands_over: banana}
 
 - name: p3-fragment-refines
+  choice_gap: 0.0     # pinned: this dialogue tests the conversation around a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [apple, orange, banana, book]
   turns:
     - user: I'm feeling peckish
@@ -354,6 +356,7 @@
       expect: {proposes: orange}
 
 - name: p3-new-request-for-furong
+  choice_gap: 0.0     # pinned: this dialogue tests the conversation around a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [book, cup, apple, bottle]
   users: [host, Furong]
   turns:
@@ -490,7 +493,7 @@
 # -- more of each ---------------------------------------------------------------------------------
 - name: p1-hey-while-choice-open
   scene: [apple, banana, book, cup]
-  choice_gap: 10
+  choice_gap: 1.0     # a choice of two (a set of more than three is asked openly)
   turns:
     - user: some fruit for me please
       expect: {action: ask_choice}
@@ -588,6 +591,7 @@
       expect: {act: ask_table, says: apple}
 
 - name: p3-new-request-names-an-object
+  choice_gap: 0.0     # pinned: this dialogue tests the conversation around a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [cup, book, apple, bottle]
   turns:
     - user: I could do with a drink
@@ -611,3 +615,68 @@
   turns:
     - user: Furong needs the scisors
       expect: {proposes: scissors, to: Furong}
+
+# -- p6: people: who "she" / "him" is, someone not at the table, a lost object --------------------
+- name: p6-grandson-in-the-garden
+  scene: [frisbee, book, cup]
+  users: [host, Furong]
+  turns:
+    - user: my grandson wants something to throw around in the garden, he's bored
+      expect: {to: host, says: frisbee}
+
+- name: p6-friend-with-a-cold
+  scene: [cup, book, scissors]
+  users: [host, Furong]
+  turns:
+    - user: a friend of mine has a cold and she could do with a hot drink
+      expect: {to: host, says: cup}
+
+- name: p6-sister-likes-reading
+  scene: [book, cup, apple]
+  users: [host, Furong]
+  turns:
+    - user: my sister is staying with us and she loves reading
+      expect: {to: host, says: book}
+
+- name: p6-her-after-furong
+  scene: [scissors, book, cup]
+  users: [host, Furong]
+  turns:
+    - user: Furong has to cut a ribbon, pass her something sharp
+      expect: {to: Furong, says: scissors}
+
+- name: p6-he-is-the-other-user
+  scene: [bottle, book, clock]
+  users: [host, Ravi]
+  turns:
+    - user: he looks really thirsty
+      expect: {to: Ravi, says: bottle}
+
+- name: p6-cannot-find-the-umbrella
+  scene: [umbrella, book, cup]
+  turns:
+    - user: it's pouring and I can't find the umbrella
+      expect: {to: host, says: umbrella}
+
+- name: p6-could-not-reach-the-remote
+  scene: [remote, book, cup]
+  turns:
+    - user: I couldn't reach the remote from the sofa
+      expect: {to: host, says: remote}
+
+- name: p6-furong-lost-her-phone
+  scene: [cell phone, book, cup]
+  users: [host, Furong]
+  turns:
+    - user: Furong has lost her phone somewhere
+      expect: {to: Furong, says: cell phone}
+
+- name: p6-nephew-on-the-simulator
+  scene: [teddy bear, book, cup]
+  users: [host, Furong]
+  sim: true
+  turns:
+    - user: my nephew is crying, he needs something to cuddle
+      expect: {proposes: teddy bear, to: host}
+    - user: yes please
+      expect: {hands_over: teddy bear, to: host}

@@ -36,6 +36,7 @@
       expect: {says: banana}
 
 - name: no-then-hot-drink
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [bottle, cup, wine glass, spoon, bowl, remote]
   turns:
     - user: Something to drink, please
@@ -46,6 +47,7 @@
       expect: {hands_over: cup}
 
 - name: no-with-info-sweet
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [broccoli, carrot, donut, sandwich, fork, book]
   turns:
     - user: I could eat something
@@ -64,6 +66,7 @@
       expect: {says: banana}    # "Do you mean the banana?" or handing it over: both right
 
 - name: no-with-info-pet-that-sings
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [bird, cat, dog, book, cup]
   turns:
     - user: I'd like to play with a pet
@@ -74,6 +77,7 @@
       expect: {hands_over: bird}
 
 - name: no-with-info-name-the-item
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [fork, spoon, bowl, cup, book]
   turns:
     - user: I need something to eat my cereal with
@@ -104,6 +108,7 @@
       expect: {hands_over: cup}
 
 - name: give-up-after-six-rejections
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [apple, banana, orange, sandwich, pizza, donut, cake, carrot]
   turns:
     - user: I'm so hungry
@@ -139,6 +144,7 @@
       expect: {hands_over: scissors}
 
 - name: two-rounds-of-information
+  choice_gap: 0.0     # pinned: this dialogue tests feedback after a proposal, not when to ask (a choice here is the calibrated policy's)
   scene: [cup, bottle, wine glass, bowl, spoon]
   turns:
     - user: I'd like a hot drink

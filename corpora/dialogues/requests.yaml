@@ -89,6 +89,7 @@
       expect: {hands_over: keyboard}
 
 - name: feeling-parched
+  choice_gap: 0.0     # pinned: this dialogue tests the first proposal's ranking, not when to ask (a choice here is the calibrated policy's)
   scene: [cup, bottle, wine glass, book, sports ball, laptop]
   turns:
     - user: I'm parched after jogging
@@ -97,6 +98,7 @@
       expect: {to: host}
 
 - name: feeling-starving
+  choice_gap: 0.0     # pinned: this dialogue tests the first proposal's ranking, not when to ask (a choice here is the calibrated policy's)
   scene: [sandwich, pizza, laptop, book, umbrella, tie]
   turns:
     - user: I'm absolutely starving
@@ -105,6 +107,7 @@
       expect: {action: hand_over}
 
 - name: feeling-sweet-tooth
+  choice_gap: 0.0     # pinned: this dialogue tests the first proposal's ranking, not when to ask (a choice here is the calibrated policy's)
   scene: [donut, cake, broccoli, carrot, fork, book]
   turns:
     - user: I'm craving something sweet

@@ -103,6 +103,7 @@
       expect: {hands_over: spoon}
 
 - name: negation-rules-out-item
+  choice_gap: 0.0     # pinned: this dialogue tests negation, not when to ask (a choice here is the calibrated policy's)
   scene: [fork, spoon, bowl, cup]
   turns:
     - user: Something to eat with, but not the fork
@@ -111,6 +112,7 @@
       expect: {hands_over: spoon}
 
 - name: negation-in-feedback
+  choice_gap: 0.0     # pinned: this dialogue tests negation, not when to ask (a choice here is the calibrated policy's)
   scene: [fork, spoon, bowl, cup, book]
   turns:
     - user: Hand me some cutlery please

@@ -71,6 +71,7 @@
       expect: {hands_over: umbrella, to: Furong}
 
 - name: furong-is-hungry
+  choice_gap: 0.0     # pinned: this dialogue tests the person it is for, not when to ask (a choice here is the calibrated policy's)
   scene: [sandwich, pizza, laptop, book, umbrella]
   users: [host, Furong]
   turns:
