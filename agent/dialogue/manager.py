@@ -9,7 +9,7 @@ from typing import Callable
 from agent.dialogue import direct_commands as commands
 from agent.dialogue import replies, spelling
 from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Turn
-from agent.dialogue.policy import Policy
+from agent.dialogue.policy import Move, Policy
 from agent.dialogue.questions import open_question
 from agent.dialogue.robot import Robot, TextOnly
 from agent.dialogue.memory import Memory, events_of
@@ -386,13 +386,8 @@ class DialogueManager:
         """The policy's move on the request's ranking: propose, offer a choice, ask openly, say
         nothing fits (offering the closest: the person may still want it) or give up."""
         ranking = self._ranking(request)
-        if request.offers >= self.policy.max_offers:
-            return Decided(Decision(Action.GIVE_UP), request, ranking, 0.0)
-        # "nothing fits" judges words; an object pointed at is what the person means
-        move = self.policy.move(ranking, may_choose=not request.asked_choice,
-                                may_ask=not request.asked_open, pointed=request.pointed is not None,
-                                described=bool(request.queries))
-        if move.action is Action.GIVE_UP:
+        move = next_move(self.policy, ranking, request)
+        if request.offers >= self.policy.max_offers or move.action is Action.GIVE_UP:
             return Decided(Decision(Action.GIVE_UP), request, ranking, 0.0)
         if move.action is Action.NOTHING_FITS:
             request = request.offering(move.items)
@@ -507,6 +502,12 @@ class DialogueManager:
         if step.op in {Op.PUT_DOWN, Op.OPEN_GRIPPER}:
             return world.putting_down()
         return world
+
+
+def next_move(policy: Policy, ranking: Ranking, request: RequestState) -> Move:
+    """The policy's move on a request's ranking, given what the dialogue has asked so far."""
+    return policy.move(ranking, may_choose=not request.asked_choice, may_ask=not request.asked_open,
+                       pointed=request.pointed is not None, described=bool(request.queries))
 
 
 def query_of(u: Understanding) -> Query:

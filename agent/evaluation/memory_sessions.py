@@ -186,9 +186,7 @@ def dev_with_memory(analyses, learned: Learned, memory: Memory, names: list[str]
     for name in names:
         for analysis in analyses:
             prior = memory.prior(name, analysis.request.queries, analysis.case.scene)
-            order = list(evaluate.ranking_of(analysis, learned.grounding, prior).items)
-            order += [n for n in analysis.case.scene if n not in order]  # ruled-out objects go last
-            rrs.append(evaluate.reciprocal_rank(order, analysis.case.expected))
+            rrs.append(evaluate.score(analysis, learned.grounding, prior).rr)
     return float(np.mean(rrs))
 
 

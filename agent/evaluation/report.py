@@ -449,16 +449,6 @@ class PointRate:
     turns_passed: int
 
 
-def _run_dialogues(dialogues: list, learned: Learned, progress) -> list:
-    task = progress.add_task("running dialogue suites", total=len(dialogues)) if progress else None
-    results = []
-    for result in run_dialogues(dialogues, learned=learned):
-        results.append(result)
-        if progress:
-            progress.advance(task)
-    return results
-
-
 def turns_by_act(results: list) -> list[ActRow]:
     """Every turn the suites ran, by the act understood, with the actions it led to."""
     counts: dict[Act, Counter] = defaultdict(Counter)
@@ -668,7 +658,7 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
     if memory is not None:  # a memory_sessions.MemoryBench
         report.sections.append(memory_section(memory, out))
     if dialogue_list:
-        report.sections += conversation_sections(_run_dialogues(dialogue_list, learned, progress), out)
+        report.sections += conversation_sections(list(run_dialogues(dialogue_list, progress, learned=learned)), out)
     report.sections.append(Section(
         "Run", f"Generated {time.strftime('%Y-%m-%d %H:%M:%S')} in "
                f"{time.perf_counter() - started:.1f} s."))

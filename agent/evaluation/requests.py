@@ -12,7 +12,7 @@ import numpy as np
 from rich.progress import Progress
 
 from agent.dialogue.decision import Action
-from agent.dialogue.manager import opening_request, query_of
+from agent.dialogue.manager import next_move, opening_request, query_of
 from agent.dialogue.policy import Move, Opening, Policy, nonconformity
 from agent.dialogue.state import RequestState
 from agent.dialogue.world_view import layout_view, seen_layout
@@ -70,7 +70,7 @@ class CaseResult:
 
     def first_move(self, policy: Policy) -> Move:
         """What the dialogue manager would do first with this request under `policy`."""
-        return policy.move(self.ranked, pointed=self.analysis.request.pointed is not None)
+        return next_move(policy, self.ranked, self.analysis.request)
 
     @property
     def type(self) -> str:
@@ -144,10 +144,10 @@ def reciprocal_rank(order: list[str], expected: tuple[str, ...]) -> float:
     return next((1.0 / (i + 1) for i, name in enumerate(order) if name in expected), 0.0)
 
 
-def score(analysis: Analysis, model: GroundingModel) -> CaseResult:
-    """The case's ranking and its numbers."""
+def score(analysis: Analysis, model: GroundingModel, person_prior: Mapping[str, float] | None = None) -> CaseResult:
+    """The case's ranking and its numbers (shifted by what the speaker meant before, when given)."""
     case, u = analysis.case, analysis.understanding
-    ranked = ranking_of(analysis, model)
+    ranked = ranking_of(analysis, model, person_prior)
     order = list(ranked.items)
     order += [n for n in case.scene if n not in order]  # ruled-out objects go last
     baseline = analysis.baseline

@@ -53,7 +53,7 @@ from agent.evaluation.cases import (
     check_scene,
     gesture_spec,
 )
-from agent.evaluation.sweep import sweep
+from agent.evaluation.sweep import each, sweep
 from agent.robots.simulated import SimRobot, SimUnavailable
 from nlu.understanding import Act
 from grounding.catalog import load_catalog
@@ -389,8 +389,8 @@ def run_dialogues(dialogues: list[Dialogue], progress=None, *, learned: Learned)
     simulator per set of users."""
     robots: dict = {}
     try:
-        for dialogue in dialogues:
-            yield run_dialogue(dialogue, learned, robots=robots)
+        yield from each(partial(run_dialogue, learned=learned, robots=robots), dialogues, progress,
+                        "running dialogue suites")
     finally:
         for robot in robots.values():
             robot.close()
