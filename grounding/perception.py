@@ -27,6 +27,9 @@ class DetectedObject:
     rgb: tuple[float, float, float]          # median colour, 0..1
     n_points: int
     source: str = "camera"                   # "camera" | "ground-truth"
+    # the cluster's points thinned to one per 5 mm voxel, for aiming grasps at the solid
+    # parts of a non-box shape; empty from ground truth
+    surface: tuple[tuple[float, float, float], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -181,6 +184,13 @@ def _min_area_axis(uv: np.ndarray, major: np.ndarray) -> np.ndarray:
     return np.array([math.cos(t), math.sin(t)])
 
 
+def thinned(points: np.ndarray, voxel: float = 0.005) -> tuple[tuple[float, float, float], ...]:
+    """One point per occupied voxel (the first): the shape's surface, a few hundred points."""
+    keys = np.floor(points / voxel).astype(np.int64)
+    _, first = np.unique(keys, axis=0, return_index=True)
+    return tuple(tuple(float(v) for v in p) for p in points[np.sort(first)])
+
+
 def oriented_box(points: np.ndarray, plane: Plane) -> tuple[np.ndarray, tuple, float]:
     """PCA box of an object resting on the plane: (centre, (l, w, h), yaw).
 
@@ -272,7 +282,7 @@ def segment_objects(points: np.ndarray, rgb: np.ndarray, seg: np.ndarray,
         out.append(DetectedObject(
             name=labels[sid], centroid=tuple(float(v) for v in centre), extents=extents,
             yaw=yaw, colour=colour_name(med), rgb=tuple(float(v) for v in med),
-            n_points=int(len(sub)), source="camera"))
+            n_points=int(len(sub)), source="camera", surface=thinned(pts[sub])))
     out.sort(key=lambda d: -d.n_points)
     return out
 

@@ -13,6 +13,7 @@ import stat
 import subprocess
 import sys
 import tempfile
+from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
 from typing import Callable
@@ -180,14 +181,21 @@ def code_digest(modules: tuple[ModuleType, ...]) -> str:
     edited comment or docstring does not rebuild the models built with them."""
     digest = hashlib.sha256()
     for module in modules:
-        tree = ast.parse(inspect.getsource(module))
-        for node in ast.walk(tree):
-            body = getattr(node, "body", None)
-            if isinstance(body, list) and body and isinstance(body[0], ast.Expr) \
-                    and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str):
-                node.body = body[1:] or [ast.Pass()]
-        digest.update(ast.dump(tree).encode())
+        digest.update(_syntax(module))
     return digest.hexdigest()
+
+
+@lru_cache(maxsize=None)
+def _syntax(module: ModuleType) -> bytes:
+    """The module's syntax tree as text, without docstrings: parsed once per process, since the
+    artefacts' fingerprints name the same modules many times (seconds of a cold start)."""
+    tree = ast.parse(inspect.getsource(module))
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list) and body and isinstance(body[0], ast.Expr) \
+                and isinstance(body[0].value, ast.Constant) and isinstance(body[0].value.value, str):
+            node.body = body[1:] or [ast.Pass()]
+    return ast.dump(tree).encode()
 
 
 def unpack_package_file(spec: str, pattern: str, root: Path, extract: Callable[[Path, Path], None],

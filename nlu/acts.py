@@ -23,9 +23,9 @@ from nlu.understanding import Act
 
 ACTS_CORPUS = CORPORA_DIR / "train" / "acts.yaml"
 C_GRID = (1.0, 3.0, 10.0)
-# A request read as another act is lost, so requests keep at least 0.3 of their weight even
-# though they outnumber the other acts 40 to 1.
-REQUEST_WEIGHTS = (1.0, 0.3)
+# Requests outnumber the other acts 40 to 1; how much of their weight they keep (a request read
+# as another act is lost, an act read as a request is answered wrongly) is cross-validated too.
+REQUEST_WEIGHTS = (1.0, 0.3, 0.1)
 CV_FOLDS = 5
 MIN_ACT_CONFIDENCE = 0.6  # below this the act is a guess: the utterance goes on as a request
 # ... and below this when the request pipeline found the words of a wanted item in it: two models
@@ -97,19 +97,21 @@ def train(fingerprint: str) -> ActModel:
 
 def act_of(doc: Doc, model: ActModel, item: bool = False) -> Act:
     """The utterance's act; a request when the classifier is unsure (surer still when `item`:
-    the tagger found a wanted item's words), and when any of its sentences is one ("Hi! Can I
-    have an apple?", "Where is my phone? I need it.")."""
+    the tagger found a wanted item's words), and when any of its sentences surely is one ("Hi!
+    Can I have an apple?", "Where is my phone? I need it."). A sentence it is unsure of says
+    nothing: a greeting followed by a sentence it cannot place is a greeting."""
     floor = MIN_ACT_CONFIDENCE_OVER_ITEM if item else MIN_ACT_CONFIDENCE
     sentences = list(doc.sents)
     if len(sentences) == 1:
-        return _act(doc, model, floor)
-    acts = [_act(sentence.as_doc(), model, floor) for sentence in sentences]
-    return Act.REQUEST if Act.REQUEST in acts else acts[-1]
+        return _act(doc, model, floor) or Act.REQUEST
+    acts = [act for sentence in sentences if (act := _act(sentence.as_doc(), model, floor)) is not None]
+    return Act.REQUEST if not acts or Act.REQUEST in acts else acts[-1]
 
 
-def _act(doc: Doc, model: ActModel, floor: float) -> Act:
-    """Scored directly, as understand() scores its classifiers: sklearn's per-call validation
-    costs milliseconds."""
+def _act(doc: Doc, model: ActModel, floor: float) -> Act | None:
+    """The act the classifier gives with at least `floor` probability, else None. Scored
+    directly, as understand() scores its classifiers: sklearn's per-call validation costs
+    milliseconds."""
     vectorizer, classifier = (step for _, step in model.classifier.steps)
     known = [(vectorizer.vocabulary_[name], value)
              for name, value in act_features(doc, model.object_words).items() if name in vectorizer.vocabulary_]
@@ -120,4 +122,4 @@ def _act(doc: Doc, model: ActModel, floor: float) -> Act:
     probabilities = np.exp(scores - scores.max())
     probabilities /= probabilities.sum()
     best = int(probabilities.argmax())
-    return Act(classifier.classes_[best]) if probabilities[best] >= floor else Act.REQUEST
+    return Act(classifier.classes_[best]) if probabilities[best] >= floor else None

@@ -7,6 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 from sklearn.pipeline import Pipeline
+from sklearn_crfsuite import CRF
 from spacy.lang.en.stop_words import STOP_WORDS
 from spacy.tokens import Doc, Token
 
@@ -47,7 +48,9 @@ def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> Ite
         return ItemWords()
     kept = sorted(sorted(indices, key=lambda i: -item_probability[i])[:MAX_ITEM_WORDS])
     tokens = [doc[i] for i in kept]
-    nominal = [t for t in tokens if t.pos_ in {"NOUN", "PROPN", "ADJ"}]
+    # "please" parsed as a noun is no head: "pass me the hammer please" is about the hammer
+    nominal = [t for t in tokens if t.pos_ in {"NOUN", "PROPN", "ADJ"} and not t.is_stop] or [
+        t for t in tokens if t.pos_ in {"NOUN", "PROPN", "ADJ"}]
     head = max(nominal, key=lambda t: (t.dep_ in {"dobj", "pobj", "acomp", "attr"}, t.pos_ != "ADJ"),
                default=None)
     verb = next((t for t in tokens if t.pos_ == "VERB"), None) or _governing_verb(head)
@@ -74,6 +77,13 @@ def _keyword(token: Token) -> str:
     return token.lower_
 
 
+def _names_a_thing(doc: Doc, item: ItemWords) -> bool:
+    """A fragment whose item head is a noun ("some fruit please"); not a sentence ("yes, that
+    would be lovely")."""
+    return not _is_clause(doc) and any(t.pos_ == "NOUN" and not t.is_stop and noun_form(t) == item.head
+                                       for t in doc)
+
+
 def _governing_verb(token: Token | None) -> Token | None:
     while token is not None and token.head.i != token.i:
         token = token.head
@@ -98,6 +108,15 @@ def _looks_unknown(doc: Doc, model: nlu_model.NluModel, users: tuple[str, ...]) 
     known = [f"w:{t.lower_}" in vocabulary or t.lower_ in names or t.lemma_.lower() in model.object_words
              for t in words]
     return sum(known) / len(known) < MIN_KNOWN_WORDS
+
+
+def _tags(crf: CRF, rows: list[dict]) -> tuple[list[str], list[float]]:
+    """The CRF's best tags and each token's marginal probability of being an item, from the
+    features handed to crfsuite once (predict_single and predict_marginals_single each convert
+    them again, and the marginals of every label)."""
+    tagger = crf.tagger_
+    tagger.set(rows)
+    return list(tagger.tag()), [tagger.marginal(ITEM, i) for i in range(len(rows))]
 
 
 def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
@@ -172,8 +191,7 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
         return _unknown(text, "I only understand English, and I don't know those words")
     user_set = frozenset(u.lower() for u in users)
     rows = sentence_features(doc, user_set, model.object_words)
-    tags = list(model.crf.predict_single(rows))
-    item_probability = [m.get(ITEM, 0.0) for m in model.crf.predict_marginals_single(rows)]
+    tags, item_probability = _tags(model.crf, rows)
     negated = negated_tokens(doc)
     tags = ["none" if i in negated else tag for i, tag in enumerate(tags)]
 
@@ -184,11 +202,12 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
     best = probabilities.argmax()
     intent, confidence = model.intent.classes_[best], float(probabilities[best])
     item = _item_words(doc, tags, item_probability)
-    if confidence < MIN_INTENT_CONFIDENCE:  # a fragment naming a thing ("the cup") is a request
-        if not item:
+    target = _target(doc, tags, users, speaker)
+    # a fragment naming a thing ("the cup") or a person ("those to Furong instead?") is a request
+    if confidence < MIN_INTENT_CONFIDENCE:
+        if not item and target is None:
             return _unknown(text, "I'm not sure what you mean")
         intent = "request"
-    target = _target(doc, tags, users, speaker)
     negated_words = tuple(doc[i].lemma_.lower() for i in sorted(negated)
                           if doc[i].lower_ not in PLACEHOLDERS)  # "not that" names nothing
 
@@ -199,8 +218,8 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
         kind = INTENT_KINDS[intent]
     if kind is Kind.NO and (item or target or negated_words):
         kind = Kind.NO_INFO
-    if kind is Kind.YES and set(item.words) & model.object_words:
-        kind = Kind.REQUEST  # "the bottle please", "yes, the cup": it names a thing
+    if kind is Kind.YES and (set(item.words) & model.object_words or _names_a_thing(doc, item)):
+        kind = Kind.REQUEST  # "the bottle please", "yes, the cup", "some fruit please": it names a thing
     if kind is Kind.REQUEST and not item and target is None:
         return _unknown(text, "I couldn't tell what you would like")
 

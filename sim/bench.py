@@ -91,7 +91,23 @@ def perception_numbers(sim: HandoverSimulator, scenes: int = 5, n_items: int = 1
         "size_err_max_m": round(max(r["size_err_max_m"] for r in rows), 5),
         "colour_name_matches_catalog": f"{sum(r['colour_match'] for r in rows)}/{sum(r['found'] for r in rows)}",
         "perceive_s_median": round(statistics.median(times), 4),
+        "mesh_items": mesh_item_errors(sim, [n for n in names if n in sim.table.bodies], scenes),
     }
+
+
+def mesh_item_errors(sim: HandoverSimulator, items: list[str], scenes: int) -> dict:
+    """Per mesh-bodied item, over `scenes` seeded scenes of them all: how often the camera found
+    it, its worst centroid and box-size errors."""
+    seen: dict[str, list[dict]] = defaultdict(list)
+    for seed in range(scenes):
+        sim.reset(seed=seed, items=items)
+        dets = perceive(sim.table)
+        for truth in sim.table.ground_truth():
+            seen[truth.name].append(compare(dets, [truth]))
+    return {name: {"found": f"{sum(r['found'] for r in rows)}/{len(rows)}",
+                   "centroid_err_max_m": round(max(r["centroid_err_max_m"] or 0 for r in rows), 5),
+                   "size_err_max_m": round(max(r["size_err_max_m"] or 0 for r in rows), 5)}
+            for name, rows in seen.items()}
 
 
 @lru_cache(maxsize=2)

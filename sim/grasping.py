@@ -20,6 +20,11 @@ CLEAR_ENOUGH = 0.012             # a grasp whose hand stays this far from every 
 # (lo, hi); the fingers' y starts at their opening (panda_v2.urdf: tip, mount, hand)
 _FINGER = (np.array([-0.011, 0.0, -0.045]), np.array([0.011, 0.026, 0.009]))
 _HAND = (np.array([-0.03, -0.105, -0.11]), np.array([0.03, 0.105, -0.045]))
+# what the closing pads sweep, the fingers' y opening added on both sides (the pads' 2 cm
+# next to the tips)
+_PADS = (np.array([-0.011, 0.0, -0.02]), np.array([0.011, 0.0, 0.009]))
+THIN = 0.3                       # a grasp holding less than this share of its kind's best is thin
+MAX_SPAN = 0.075                 # the widest object the fingers (8 cm apart) close round
 
 
 @dataclass(frozen=True)
@@ -83,8 +88,32 @@ def clearance(grasp: Grasp, others: list[DetectedObject]) -> float:
     return best
 
 
+def held_points(grasp: Grasp, det: DetectedObject) -> int:
+    """How many of the object's perceived surface points lie between the finger pads at this
+    grasp: a leaning or hollow shape can be empty at its box's centre."""
+    if not det.surface:
+        return 0
+    m = grasp.pose.to_transformation_matrix()
+    local = (np.asarray(det.surface) - m[:3, 3]) @ m[:3, :3]
+    reach = np.array([0.0, finger_opening(grasp.width), 0.0])
+    lo, hi = _PADS
+    return int(np.all((local >= lo - reach) & (local <= hi + reach), axis=1).sum())
+
+
+def span(grasp: Grasp, det: DetectedObject) -> float:
+    """The perceived box's extent along this grasp's closing axis (a round object's diameter):
+    a side grasp across a box turned against it can be wider than the fingers open."""
+    l, w, _ = det.extents
+    if abs(l - w) < 0.01:
+        return l
+    closing = grasp.pose.to_transformation_matrix()[:3, 1]
+    turn = math.atan2(closing[1], closing[0]) - det.yaw
+    return l * abs(math.cos(turn)) + w * abs(math.sin(turn))
+
+
 def grasp_candidates(det: DetectedObject, others: list[DetectedObject] = ()) -> list[Grasp]:
-    """Grasps for a perceived box, best first: the rule's kind first, the other kind after; in
+    """Grasps for a perceived box, best first: those that fit the object's shape (`span`,
+    `held_points`) before those that do not; then the rule's kind first, the other kind after; in
     each, the grasps that keep the hand clear of every neighbour (`others`) before those that do
     not, these by how close they come."""
     l, w, h = det.extents
@@ -95,7 +124,7 @@ def grasp_candidates(det: DetectedObject, others: list[DetectedObject] = ()) -> 
     out = []
     for kind in kinds:
         if kind == "top":
-            if w > 0.075:
+            if w > MAX_SPAN:
                 continue
             # the hand's palm sits ~4.5 cm above the TCP: do not go deeper than that
             z = max(min(h / 2, h - 0.012), h - 0.035, 0.010)
@@ -123,7 +152,7 @@ def grasp_candidates(det: DetectedObject, others: list[DetectedObject] = ()) -> 
                         out.append(Grasp("top", sapien.Pose(p, _rot_to_quat(rot)),
                                          np.array([0.0, 0.0, -1.0]), w, depth))
         else:
-            if h < 0.05 or max(l, w) > 0.075:
+            if h < 0.05 or max(l, w) > MAX_SPAN:
                 continue
             z = min(max(0.55 * h, 0.05), h - 0.02)
             radial = math.atan2(cy, cx)
@@ -135,7 +164,14 @@ def grasp_candidates(det: DetectedObject, others: list[DetectedObject] = ()) -> 
                     out.append(Grasp("side", sapien.Pose([cx, cy, bottom + z], _rot_to_quat(rot)),
                                      a, max(l, w), z))
     gaps = [clearance(g, list(others)) for g in out]
-    order = sorted(range(len(out)), key=lambda i: (out[i].kind != kinds[0], gaps[i] < CLEAR_ENOUGH,
+    held = [held_points(g, det) for g in out]
+    best = {kind: max((n for g, n in zip(out, held) if g.kind == kind), default=0) for kind in kinds}
+    # grasps too wide for the fingers or closing on (almost) nothing go after those round the
+    # object's solid parts, whatever their kind
+    bad = [span(g, det) > MAX_SPAN or (n < max(3, THIN * best[g.kind]) and best[g.kind] >= 3)
+           for g, n in zip(out, held)]
+    order = sorted(range(len(out)), key=lambda i: (bad[i], out[i].kind != kinds[0],
+                                                   gaps[i] < CLEAR_ENOUGH,
                                                    -gaps[i] if gaps[i] < CLEAR_ENOUGH else 0.0))
     return [out[i] for i in order]
 

@@ -1,16 +1,19 @@
 """Asking only when it matters: conformal candidate sets, open questions chosen by information
 gain, and the simulated user's answers to them (real models)."""
 import math
+from dataclasses import replace
 
 import pytest
 
 from agent.dialogue.decision import Action, Facet
-from agent.dialogue.policy import MAX_CHOICE, Policy, conformal_width, nonconformity
+from agent.dialogue.policy import MAX_CHOICE, HandOverLeads, Policy, Proposal, conformal_width, nonconformity
 from agent.dialogue.questions import information_gain, open_question
 from agent.evaluation.simulated_user import Episode, open_answer, run_episode
-from agent.learning.artefacts import trained
+from agent.learning.artefacts import dialogue_calibration, trained
+from agent.learning.fitting import HAND_OVER_KINDS, HAND_OVER_MARGIN, hand_over_curve, hand_over_leads
 from grounding.catalog import load_catalog
 from grounding.ranking import Ranking
+from nlu.understanding import RequestType
 
 FRUIT = ("apple", "orange", "banana", "bottle", "book")
 WIDE_TABLE = ("frisbee", "kite", "sports ball", "tennis racket", "skateboard", "baseball bat", "book", "cup")
@@ -90,3 +93,90 @@ def test_the_simulated_user_answers_an_open_question_from_its_goal():
     assert [t["action"] for t in result.turns][0] == "ask_open"
     assert result.success and result.questions >= 1
     assert result.said == len(result.turns)
+
+
+# -- handing over without asking (issue 14 point 7) -----------------------------------------
+def _at_once(lead: float):
+    learned = trained()
+    return replace(learned, policy=replace(learned.policy, hand_over=HandOverLeads(lead, lead, lead, lead)))
+
+
+def test_a_confident_lone_candidate_is_handed_over_only_as_the_first_offer():
+    ranking = _ranking(["a", "b", "c"], [4.0, 1.0, 0.5])
+    policy = Policy(choice_gap=0.1, hand_over=HandOverLeads(clear=2.5, vague=3.5))
+    assert policy.move(ranking, may_hand_over=True, kind=RequestType.CLEAR).action is Action.HAND_OVER
+    assert policy.move(ranking, kind=RequestType.CLEAR).action is Action.PROPOSE  # something was offered already
+    assert policy.move(ranking, may_hand_over=True, kind=RequestType.VAGUE).action is Action.PROPOSE  # its own lead
+    assert policy.move(ranking, may_hand_over=True, kind=RequestType.FEELING).action is Action.PROPOSE  # never
+    assert not policy.confident(ranking, "b", RequestType.CLEAR)  # only the best object can lead
+    # a set of two is asked about however far it leads the rest
+    wide = Policy(choice_gap=3.5, hand_over=HandOverLeads(clear=0.0))
+    assert wide.move(ranking, may_hand_over=True, kind=RequestType.CLEAR).action is Action.ASK_CHOICE
+
+
+def test_the_clear_hand_over_lead_is_its_lowest_with_nothing_wrong_on_dev_plus_a_margin():
+    clear, vague = RequestType.CLEAR, RequestType.VAGUE
+    requests = [Proposal(0.5, False, clear), Proposal(1.0, True, clear), Proposal(3.0, True, clear),
+                Proposal(2.5, False, vague)]
+    dialogues = [Proposal(1.5, False, clear), Proposal(2.0, True, clear)]
+    leads = hand_over_leads(requests, dialogues)
+    assert leads.clear == 1.5 + HAND_OVER_MARGIN
+    assert leads.vague == leads.feeling == math.inf  # only a clear request is handed over at once
+    curve = {(p.kind, p.threshold): p for p in hand_over_curve(requests, dialogues)}
+    assert (curve[clear, 0.0].wrong, curve[clear, 0.0].saved) == (2, 3)
+    point = curve[clear, 1.5]
+    assert (point.wrong_dialogues, point.saved_requests, point.saved_dialogues) == (1, 1, 1)
+    assert (curve[clear, 1.75].wrong, curve[clear, 1.75].saved) == (0, 2)
+    assert (curve[vague, 2.5].wrong, curve[vague, 2.5].saved) == (1, 0)
+
+
+def test_the_calibrated_leads_hand_nothing_over_wrongly_on_dev_and_save_turns():
+    calibration = dialogue_calibration()
+    leads = calibration.policy.hand_over
+    assert math.isfinite(leads.clear)
+    saved = 0
+    assert leads.vague == leads.feeling == leads.untyped == math.inf
+    for kind in HAND_OVER_KINDS:
+        points = [p for p in calibration.hand_over if p.kind == kind]
+        above = [p for p in points if p.threshold >= leads.of(kind)]
+        assert all(p.wrong == 0 for p in above)
+        saved += above[0].saved if above else 0
+        below = [p for p in points if p.threshold < leads.of(kind) - HAND_OVER_MARGIN]
+        assert not below or below[-1].wrong > 0  # the margin sits on a measured edge
+    assert saved > 0
+
+
+def test_no_after_a_direct_hand_over_takes_it_back_and_goes_on():
+    manager = _at_once(0.0).manager(FRUIT, ("host", "Furong"), "host")
+    handed = manager.turn("Can I have the apple?")
+    assert handed.decision.action is Action.HAND_OVER and handed.decision.direct
+    assert "apple" not in manager.session.world.table and manager.session.rrs == [1.0]
+    back = manager.turn("no, something sour")
+    assert back.decision.taken_back == "apple" and back.reply.startswith("Sorry: I took the apple back")
+    assert "apple" in manager.session.world.table and manager.session.rrs == []
+    # the request goes on, asked now: it was offered once already
+    assert back.decision.action in {Action.PROPOSE, Action.ASK_CHOICE} and back.decision.item == "orange"
+    chosen = manager.turn("the orange").decision
+    assert (chosen.action, chosen.item, chosen.direct, manager.session.rrs) == (Action.HAND_OVER, "orange", False, [0.5])
+
+
+def test_no_thanks_and_a_new_request_after_a_direct_hand_over_keep_it():
+    manager = _at_once(0.0).manager(FRUIT, ("host", "Furong"), "host")
+    manager.turn("Can I have the apple?")
+    passed = manager.turn("no, it's for Furong")  # the object was right, the person wrong: it goes on
+    assert passed.decision.action is Action.HAND_OVER and passed.decision.passed_from == "host"
+    assert passed.decision.taken_back is None
+    later = manager.turn("thanks")
+    assert later.decision.taken_back is None and "apple" not in manager.session.world.table
+
+
+def test_the_simulated_user_counts_a_wrong_direct_hand_over_as_a_failed_proposal():
+    episode = Episode("wrong", FRUIT, ("host", "Furong"), "host", "Can I have the apple?", "orange", "host",
+                      ("no, something sour",))
+    result = run_episode(episode, _at_once(0.0))
+    assert result.turns[0]["action"] == "hand_over" and result.turns[1]["user"] == "no, something sour"
+    assert (result.at_once, result.wrong_at_once) == (1, 1)
+    assert result.success and result.proposals == 2 and result.rr == 0.5
+    assert result.first == Proposal(result.first.lead, False, RequestType.CLEAR)
+    right = run_episode(replace(episode, id="right", goal="apple", hints=()), _at_once(0.0))
+    assert right.success and (right.proposals, right.at_once, right.wrong_at_once, right.said) == (1, 1, 0, 1)

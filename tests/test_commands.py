@@ -151,8 +151,8 @@ def test_text_only_tracks_the_hand_and_the_program():
 
 def test_give_the_named_object_without_holding_it_is_still_a_request():
     m = trained().manager(("cup", "apple", "book"), ("host", "Furong"), "host")
-    assert m.turn("give the cup to Furong").decision.action is Action.PROPOSE
-    assert m.turn("yes").decision.action is Action.HAND_OVER
+    decision = m.turn("give the cup to Furong").decision  # confident: handed over without asking
+    assert decision.action is Action.HAND_OVER and decision.direct and decision.step is None
 
 
 def test_suite_keys_are_checked(tmp_path):

@@ -11,6 +11,7 @@ import yaml
 
 from agent.cli.chat import world_lines
 from agent.cli.main import main
+from agent.dialogue import spelling
 from agent.dialogue.decision import Action
 from agent.dialogue.world import Delivery, World
 from agent.evaluation.cases import InputError
@@ -20,12 +21,13 @@ from agent.learning import artefacts
 from agent.learning.artefacts import act_model, trained
 from nlu import acts, understand
 from nlu.parse import parse
-from nlu.understanding import Act
+from nlu.understanding import Act, Kind
 
 PROJECT = Path(__file__).resolve().parent.parent
 SUITE = PROJECT / "corpora" / "dialogues" / "conversation.yaml"
 HELD_OUT = PROJECT / "corpora" / "held_out" / "conversation.yaml"
-UNTUNED = PROJECT / "corpora" / "held_out" / "conversation_b.yaml"
+UNTUNED = PROJECT / "corpora" / "held_out" / "conversation_c.yaml"   # the newest set: never tuned on
+HELD_OUT_SETS = sorted((PROJECT / "corpora" / "held_out").glob("conversation*.yaml"))
 
 
 def _manager(scene, users=("host", "Furong")):
@@ -70,6 +72,14 @@ def test_an_utterance_with_a_request_sentence_is_a_request():
     assert acts.act_of(parse("Where is the cup? I need it now."), act_model()) is Act.REQUEST
 
 
+def test_a_sentence_the_classifier_is_unsure_of_leaves_the_act_to_the_other():
+    model, doc = act_model(), parse("Good morning! Nice to see you, what can you do?")
+    floor = acts.MIN_ACT_CONFIDENCE_OVER_ITEM  # as when the tagger found item words
+    first, second = (acts._act(s.as_doc(), model, floor) for s in doc.sents)
+    assert first is Act.GREETING and second is None  # unsure, so no request either
+    assert acts.act_of(doc, model, item=True) is Act.GREETING
+
+
 def test_the_act_is_cheap():
     model, doc = act_model(), parse("what is left on the table for Furong?")
     acts.act_of(doc, model)
@@ -106,8 +116,9 @@ def test_the_conversation_suite_covers_the_points():
 
 def test_the_held_out_sets_read():
     assert len(load_file(HELD_OUT)) == 37
+    assert len(HELD_OUT_SETS) == 3
     untuned = load_file(UNTUNED)
-    assert len(untuned) >= 40 and sum(len(d.turns) for d in untuned) >= 70
+    assert len(untuned) >= 60 and sum(len(d.turns) for d in untuned) >= 100
     assert {d.name.split("-")[0] for d in untuned} == {f"p{n}" for n in range(1, 8)}
 
 
@@ -195,6 +206,60 @@ def test_an_object_on_the_table_is_not_missing_whatever_its_lemma():
 def test_a_thing_the_catalog_does_not_have_is_named():
     turn = _manager(("scissors", "book", "cup")).turn("can you pass me a paintbrush?")
     assert "no paintbrush" in turn.reply
+
+
+def test_a_fragment_that_names_a_person_passes_the_object_on():
+    manager = _manager(("apple", "book", "cup"))
+    manager.turn("can I have the cup?")
+    manager.turn("yes")
+    assert understand("that one to Furong?", ("host", "Furong"), "host").target == "Furong"
+    passed = manager.turn("that one to Furong?")
+    assert passed.decision.action is Action.HAND_OVER and passed.decision.target == "Furong"
+    assert manager.session.world.received("Furong") == ("cup",)
+
+
+def test_a_fragment_that_names_a_thing_is_a_request_not_a_yes():
+    assert understand("a bit of cake please", ("host", "Furong"), "host").kind is Kind.REQUEST
+    assert understand("yes please", ("host", "Furong"), "host").kind is Kind.YES
+    assert understand("pass me the pillow please", ("host", "Furong"), "host").item.head == "pillow"
+
+
+def test_a_word_for_a_kind_names_the_objects_of_that_kind():
+    assert spelling.kinds_of("fruit", ("apple", "book", "clock", "orange")) == ("apple", "orange")
+    assert spelling.kinds_of("veg", ("broccoli", "remote")) == ("broccoli",)
+    assert spelling.kinds_of("evening", ("apple", "book")) == ()
+    turn = _manager(("orange", "laptop", "vase")).turn("a piece of fruit for me")
+    assert turn.decision.items == ("orange",) and turn.decision.missing is None
+
+
+def test_a_thing_of_no_kind_the_catalog_has_is_said_to_be_missing():
+    assert spelling.other_thing(("spanner",), "spanner", ("cup", "book"))
+    assert not spelling.other_thing(("veg",), "veg", ("cup", "book"))       # the carrot is veg
+    assert not spelling.other_thing(("drink",), "drink", ("cup", "book"))   # what a cup is for
+    turn = _manager(("fork", "book", "clock")).turn("give me the spanner please")
+    assert "no spanner" in turn.reply
+
+
+def test_a_gone_object_named_with_its_use_keeps_nothing_fits():
+    manager = _manager(("laptop", "banana", "vase"))
+    manager.turn("can I have the laptop?")
+    manager.turn("yes")
+    turn = manager.turn("Furong needs to do some typing on a computer")
+    assert turn.decision.action is Action.NOTHING_FITS and "gave it to you" in turn.reply
+
+
+def test_a_list_split_by_commas_is_one_plan():
+    proposed = _manager(("apple", "cup", "book", "clock")).turn("the clock, the cup and the apple for me")
+    assert proposed.decision.action is Action.PROPOSE_PLAN
+    assert [d.item for d in proposed.decision.plan] == ["clock", "cup", "apple"]
+
+
+def test_who_wants_what_in_one_sentence_is_one_plan():
+    proposed = _manager(("bottle", "book", "laptop", "vase")).turn("Furong is thirsty and I want to read")
+    assert proposed.decision.action is Action.PROPOSE_PLAN
+    assert {(d.item, d.to) for d in proposed.decision.plan} == {("bottle", "Furong"), ("book", "host")}
+    once = _manager(("bottle", "cup", "book")).turn("I'm so thirsty, can I have the bottle?")
+    assert once.decision.action is not Action.PROPOSE_PLAN and once.decision.items == ("bottle",)
 
 
 def test_several_requests_are_one_plan_confirmed_once():

@@ -104,14 +104,14 @@ def test_runner_reports_pass_fail_and_exit_code(tmp_path, capsys):
 - name: passes
   scene: [cup, book, scissors]
   turns:
-    - user: I'd like to read the book
+    - user: I'm bored
       expect: {proposes: book}
     - user: yes
       expect: {hands_over: book, to: host}
 - name: fails-on-purpose
   scene: [cup, book, scissors]
   turns:
-    - user: I'd like to read the book
+    - user: I'm bored
       expect: {proposes: scissors}
 """)
     assert main(["dialogues", str(path)]) == 1

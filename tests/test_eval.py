@@ -31,7 +31,7 @@ def test_predictions_and_table(tmp_path):
     for p in predictions:
         assert {"id", "type", "item_words", "target", "ranking", "rr", "decision", "offered"} <= set(p)
         assert len(p["item_words"]) <= 3
-        assert p["decision"] in {"propose", "ask_choice", "ask_open", "nothing_fits"}
+        assert p["decision"] in {"propose", "hand_over", "ask_choice", "ask_open", "nothing_fits"}
         assert p["offered"] and p["offered"] == p["ranking"][:len(p["offered"])]  # best first
     assert predictions[0]["ranking"][0] == "bottle" and predictions[0]["rr"] == 1.0
     assert sorted(predictions[0]["ranking"]) == sorted(CASE["scene"])

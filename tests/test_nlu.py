@@ -143,3 +143,20 @@ def test_class_scores_are_the_classifiers_own():
         assert np.allclose(_class_scores(model.intent, bag), model.intent.decision_function([bag])[0])
         row = nlu_model.type_features(doc, ["none"] * len(doc), model.object_words)
         assert np.allclose(_class_scores(model.request_type, row), model.request_type.decision_function([row])[0])
+
+
+def test_tags_are_the_crfs_own():
+    """understand() hands a sentence's features to crfsuite once for its tags and item marginals:
+    the same as sklearn-crfsuite's predict_single and predict_marginals_single."""
+    from nlu import model as nlu_model
+    from nlu.features import sentence_features
+    from nlu.parse import parse_many
+    from nlu.rules import ITEM
+    from nlu.understand import _tags
+
+    model = nlu_model.load()
+    for doc in parse_many(["I am thirsty", "no, something sour for Furong", "grab the cup", "xyzzy"]):
+        rows = sentence_features(doc, frozenset({"host", "furong"}), model.object_words)
+        tags, item = _tags(model.crf, rows)
+        assert tags == model.crf.predict_single(rows)
+        assert item == [m[ITEM] for m in model.crf.predict_marginals_single(rows)]

@@ -77,6 +77,12 @@ def test_segment_objects_labels_from_segmentation_ids():
     assert set(by) == {"book", "cup"}          # the unlabelled hand is dropped
     assert by["book"].colour == "red" and by["cup"].colour == "blue"
     assert all(o.source == "camera" for o in objs)
+    # each keeps its own points, one per 5 mm voxel: fewer than it had, none off its box
+    book = np.asarray(by["book"].surface)
+    assert 0 < len(book) < len(a)
+    keys = np.floor(book / 0.005).astype(int)
+    assert len(np.unique(keys, axis=0)) == len(book)
+    assert np.min(np.linalg.norm(book[:, None, :] - a[None, :, :], axis=2), axis=1).max() < 1e-9
 
 
 def test_colour_names():

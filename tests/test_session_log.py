@@ -42,7 +42,7 @@ def test_kill_9_leaves_a_readable_log(tmp_path):
         chat.stdin.write(b"I am thirsty\nyes\n")
         chat.stdin.flush()
         _wait_for_turns(sessions, 2, chat, LOAD_S)
-        chat.stdin.write(b"I want something to read\n")   # a third turn, maybe mid-write
+        chat.stdin.write(b"I'm bored\n")   # a third turn, maybe mid-write (proposed: no request closes)
         chat.stdin.flush()
         time.sleep(0.05)
         os.kill(chat.pid, signal.SIGKILL)

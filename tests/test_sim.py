@@ -23,7 +23,8 @@ except AssetsMissing as exc:  # pragma: no cover - set-up problem, not a test fa
 from grounding.catalog import load_catalog  # noqa: E402
 from grounding.perception import DetectedObject, compare  # noqa: E402
 from sim.bench import full_scene, wilson  # noqa: E402
-from sim.grasping import CLEAR_ENOUGH, choose_grasp_kind, clearance, grasp_candidates  # noqa: E402
+from sim.grasping import (CLEAR_ENOUGH, MAX_SPAN, choose_grasp_kind, clearance,  # noqa: E402
+                          grasp_candidates, held_points, span)
 from sim.handover import HandoverSimulator, UnknownName, failure_kind, run_handover  # noqa: E402
 from sim.layout import SECTOR_R, _corners, _overlap, footprint, sample_layout, user_layout  # noqa: E402
 from sim.meshes import DECOMPOSITION, SOURCES, decompose, fit, load_body, obj_text, read_obj  # noqa: E402
@@ -93,6 +94,31 @@ def test_grasps_that_keep_clear_of_neighbours_come_first():
     assert clearance(alone[0], [box]) < CLEAR_ENOUGH
     first = grasp_candidates(book, [box])[0]
     assert first.kind == "top" and clearance(first, [box]) >= CLEAR_ENOUGH
+
+
+def test_side_grasps_across_a_turned_box_too_wide_for_the_fingers_come_last():
+    # upright (side grasp first), 7.2 cm long, turned 17 degrees off the radial grasp's closing axis
+    bear = DetectedObject("teddy bear", (0.45, 0.0, 0.045), (0.072, 0.042, 0.09), math.pi / 2 - 0.3,
+                          "brown", (0.5, 0.3, 0.1), 0)
+    grasps = grasp_candidates(bear)
+    wide = [span(g, bear) > MAX_SPAN for g in grasps]
+    assert span(grasps[0], bear) <= MAX_SPAN and any(wide)
+    assert wide == sorted(wide)        # every grasp the fingers close round comes first
+
+
+def test_grasps_aim_at_the_perceived_points():
+    # a 10 cm box whose points stand only at its ends (two legs, nothing between at the grasp
+    # height): the centred top grasp would close on nothing
+    x, y, z = np.meshgrid(np.arange(-0.05, 0.0501, 0.005), np.arange(-0.02, 0.0201, 0.005),
+                          np.arange(0.0, 0.0401, 0.005), indexing="ij")
+    pts = np.stack([x.ravel() + 0.45, y.ravel(), z.ravel()], axis=1)
+    legs = pts[np.abs(pts[:, 0] - 0.45) >= 0.025]
+    box = ((0.45, 0.0, 0.02), (0.10, 0.04, 0.04), 0.0, "red", (1, 0, 0), len(legs))
+    seen = DetectedObject("stool", *box, surface=tuple(map(tuple, legs)))
+    centred = grasp_candidates(DetectedObject("stool", *box))[0]   # no points: the box's centre
+    assert np.allclose(centred.pose.p[:2], (0.45, 0.0)) and held_points(centred, seen) == 0
+    first = grasp_candidates(seen)[0]
+    assert first.kind == "top" and abs(first.pose.p[0] - 0.45) > 0.02 and held_points(first, seen) > 10
 
 
 def test_wilson_interval_and_failure_categories():

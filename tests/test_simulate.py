@@ -34,7 +34,8 @@ def test_simulate_output_shape(tmp_path, capsys, monkeypatch):
     results = [json.loads(line) for line in out.read_text().splitlines()]
     assert [r["id"] for r in results] == ["s1", "s2", "s3"]
     for r in results:
-        assert set(r) == {"id", "success", "proposals", "questions", "turns"}
+        assert set(r) == {"id", "success", "proposals", "questions", "at_once", "wrong_at_once", "turns"}
+        assert 0 <= r["wrong_at_once"] <= r["at_once"] <= r["proposals"]
         assert isinstance(r["success"], bool)
         assert 0 <= r["proposals"] <= 6 and r["questions"] >= 0
         asked = sum(t["action"] in {"ask_choice", "ask_open"} for t in r["turns"])
@@ -44,7 +45,8 @@ def test_simulate_output_shape(tmp_path, capsys, monkeypatch):
         if r["success"]:
             assert r["turns"][-1]["action"] == "hand_over"
     table = capsys.readouterr().out
-    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR"):
+    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR",
+                   "handed at once", "of them wrong"):
         assert column in table
 
 

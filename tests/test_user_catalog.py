@@ -125,7 +125,7 @@ def test_without_wordnet_a_new_name_says_run_make_setup(tmp_path, monkeypatch):
 
 
 def test_a_text_chat_on_the_users_table(tmp_path):
-    lines = ["Can you pass me my keys?", "yes", "/add stapler black", "/scene",
+    lines = ["Can you pass me my keys?", "/add stapler black", "/scene",
              "I need to fasten these sheets of paper together", "yes", "/remove candle", "/add candle",
              "/remove nothing", "/quit"]
     run = subprocess.run(
@@ -134,9 +134,9 @@ def test_a_text_chat_on_the_users_table(tmp_path):
         env=dict(os.environ, HANDOVER_SESSIONS=str(tmp_path / "sessions"), NO_COLOR="1", COLUMNS="200"))
     out = run.stdout
     assert run.returncode == 0 and "Traceback" not in run.stderr, run.stderr
-    assert "Do you mean the keys" in out and "I handed the keys to you" in out, out
+    assert "I handed the keys to you" in out, out  # a clear request, handed over without asking
     assert "put a black stapler on the table" in out and "│ stapler" in out, out
-    assert "Do you mean the stapler" in out and "I handed the stapler to you" in out, out
+    assert "Do you mean the stapler" in out and "I handed the stapler to you" in out, out  # vague: confirmed
     assert "took the candle off the table" in out and "put a ivory candle on the table" in out, out
     assert "there is no nothing on the table" in out, out
 
@@ -144,8 +144,7 @@ def test_a_text_chat_on_the_users_table(tmp_path):
 def test_dialogues_and_simulated_users_on_the_users_table(tmp_path, capsys):
     suite = tmp_path / "mine.yaml"
     suite.write_text("- name: the-stapler-by-name\n  scene: [keys, stapler, wallet, cup]\n  turns:\n"
-                     "    - user: Pass me the stapler\n      expect: {proposes: stapler, to: host}\n"
-                     "    - user: yes\n      expect: {hands_over: stapler, to: host}\n")
+                     "    - user: Pass me the stapler\n      expect: {hands_over: stapler, to: host}\n")
     assert main(["-q", "dialogues", str(suite), "--catalog", str(OBJECTS), "--json"]) == 0
     episodes = tmp_path / "episodes.jsonl"
     episodes.write_text(json.dumps({"id": "k1", "scene": ["keys", "wallet", "candle", "cup"], "users": ["host", "Furong"],

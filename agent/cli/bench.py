@@ -4,8 +4,9 @@ Figures (each over N repeated runs; the median run is quoted):
   cold start     spawn `handover chat --no-sim --items ...` with a pipe; seconds until the greeting
                  and until the first reply
   warm turn      DialogueManager.turn (understand + rank + decide, TextOnly) over dev sentences,
-                 p50 / p95 in ms
-  eval           analyse + score over the dev set, instructions/s
+                 p50 / p95 in ms, wall and this thread's CPU time (which other processes on a
+                 busy machine inflate far less)
+  eval           analyse + score over the dev set, instructions/s, per wall and per CPU second
   episodes       simulated episodes/s (agent/simulate.py's user)
   handover       simulated Panda wall time per handover (median of seeded runs)
   render         seconds per camera frame (n/a without a Vulkan device)
@@ -138,22 +139,26 @@ def warm_turns(repeats: int, n: int = TURN_SENTENCES) -> dict:
     chosen = cases[::step][:n]
     for case in chosen[:20]:   # warm-up: models loaded, caches filled
         learned.manager(case.scene, case.users, case.speaker).turn(case.text)
-    p50s, p95s, means = [], [], []
+    p50s, p95s, means, cpu_p50s, cpu_p95s = [], [], [], [], []
     for _ in range(repeats):
         _forget()  # each repeat meets its sentences as new input
-        times = []
+        times, cpu = [], []
         for case in chosen:
             manager = learned.manager(case.scene, case.users, case.speaker)
             manager.look()  # the session's table is laid out when it starts, not in a turn
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.thread_time()
             manager.turn(case.text)
             times.append((time.perf_counter() - t0) * 1000)
+            cpu.append((time.thread_time() - c0) * 1000)
         p50s.append(_pct(times, 50))
         p95s.append(_pct(times, 95))
         means.append(statistics.mean(times))
+        cpu_p50s.append(_pct(cpu, 50))
+        cpu_p95s.append(_pct(cpu, 95))
     return {"sentences": len(chosen), "p50_ms": round(_median(p50s), 2),
             "p95_ms": round(_median(p95s), 2), "mean_ms": round(_median(means), 2),
-            "runs_p95_ms": [round(x, 2) for x in p95s]}
+            "runs_p95_ms": [round(x, 2) for x in p95s],
+            "cpu_p50_ms": round(_median(cpu_p50s), 2), "cpu_p95_ms": round(_median(cpu_p95s), 2)}
 
 
 def eval_throughput(repeats: int) -> dict:
@@ -162,14 +167,15 @@ def eval_throughput(repeats: int) -> dict:
     from agent.learning.artefacts import trained
     cases = eval_cases(DEV)
     grounding = trained().grounding
-    rates = []
+    rates, cpu_rates = [], []
     for _ in range(repeats):
         _forget()
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         results = [evaluate.score(a, grounding) for a in evaluate.analyse(cases, grounding.words)]
         rates.append(len(results) / (time.perf_counter() - t0))
+        cpu_rates.append(len(results) / (time.process_time() - c0))
     return {"instructions": len(cases), "per_s": round(_median(rates), 1),
-            "runs_per_s": [round(x, 1) for x in rates]}
+            "runs_per_s": [round(x, 1) for x in rates], "per_cpu_s": round(_median(cpu_rates), 1)}
 
 
 def episode_throughput(repeats: int) -> dict:
@@ -333,9 +339,10 @@ def render_text(r: dict) -> str:
              f"  cold start to greeting   {_s(c['greeting_s'])}   first reply {_s(c['first_reply_s'])}"
              f"   ({c['how']}; runs {c['runs_greeting_s']})",
              f"  warm turn latency        p50 {w['p50_ms']:.1f} ms   p95 {w['p95_ms']:.1f} ms"
-             f"   ({w['sentences']} dev sentences, understand + rank + decide, TextOnly)",
-             f"  eval throughput          {e['per_s']:.1f} instructions/s   (analyse + score, "
-             f"{e['instructions']} dev cases; runs {e['runs_per_s']})",
+             f"   (CPU p50 {w['cpu_p50_ms']:.1f} / p95 {w['cpu_p95_ms']:.1f} ms; {w['sentences']} dev "
+             "sentences, understand + rank + decide, TextOnly)",
+             f"  eval throughput          {e['per_s']:.1f} instructions/s   ({e['per_cpu_s']:.1f} per CPU "
+             f"second; analyse + score, {e['instructions']} dev cases; runs {e['runs_per_s']})",
              f"  episode throughput       {ep['per_s']:.1f} episodes/s   ({ep['episodes']} episodes, "
              f"{ep['user']})"]
     if h.get("available"):

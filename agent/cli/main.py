@@ -132,9 +132,11 @@ def _train(args) -> int:
     words = attribute_model()
     console.print(f"attribute words: {len(words.words)} describing, {len(words.relation_words)} relational, "
                   f"{len(words.heads)} kind words")
-    policy, _ = dialogue_calibration(args.jobs, args.backend)
+    policy = dialogue_calibration(args.jobs, args.backend).policy
     console.print(f"candidate sets: conformal level {policy.confidence:g} (chosen on simulated dialogues), "
-                  f"width {policy.choice_gap:.3f}")
+                  f"width {policy.choice_gap:.3f}; handed over without asking from a lead of "
+                  f"{policy.hand_over.clear:.2f} (clear), {policy.hand_over.vague:.2f} (vague), "
+                  f"{policy.hand_over.feeling:.2f} (feeling), {policy.hand_over.untyped:.2f} (untyped)")
     return 0
 
 

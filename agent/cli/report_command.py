@@ -26,8 +26,8 @@ def run(args) -> int:
     out = Path(args.out)
     check_out(out)
     model = ranker()
-    _, trade_off = dialogue_calibration()
-    learning = Learning(trained(), model.cv_mrr, trade_off)
+    calibration = dialogue_calibration()
+    learning = Learning(trained(), model.cv_mrr, calibration.levels, calibration.hand_over)
     with Progress(transient=True, disable=getattr(args, "quiet", False)) as progress:
         memory = None
         if args.memory_people:

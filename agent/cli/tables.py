@@ -58,8 +58,9 @@ def decision_table(rows: list[DecisionSummary], policy: Policy) -> Table:
     """The first decision on each request, beside MRR: success and how often it asks."""
     level = f"{policy.confidence:g}" if policy.confidence is not None else "uncalibrated"
     table = Table(title=f"first decision (conformal level {level}, set width {policy.choice_gap:.3f})")
-    for column in ("type", "n", "success", "help rate", "MRR"):
+    for column in ("type", "n", "success", "help rate", "handed at once", "of all, wrong at once", "MRR"):
         table.add_column(column, justify="left" if column == "type" else "right")
     for row in rows:
-        table.add_row(row.type, str(row.n), f"{row.success:.3f}", f"{row.help_rate:.3f}", f"{row.mrr:.3f}")
+        table.add_row(row.type, str(row.n), f"{row.success:.3f}", f"{row.help_rate:.3f}", f"{row.at_once:.3f}",
+                      f"{row.wrong_at_once:.3f}", f"{row.mrr:.3f}")
     return table

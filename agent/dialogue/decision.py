@@ -90,6 +90,8 @@ class Decision:
     passed_from: str | None = None  # Action.HAND_OVER of an object someone already had
     plan: tuple[Delivery, ...] = ()  # PROPOSE_PLAN, and the HAND_OVER that carries it out, in order
     question: OpenQuestion | None = None  # Action.ASK_OPEN
+    direct: bool = False           # HAND_OVER of a confident request, without asking first
+    taken_back: str | None = None  # said first: the object handed over at once and turned down, now on the table again
 
     @property
     def item(self) -> str | None:

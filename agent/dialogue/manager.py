@@ -6,6 +6,8 @@ import time
 from dataclasses import dataclass, field, replace
 from typing import Callable
 
+from spacy.lang.en.stop_words import STOP_WORDS
+
 from agent.dialogue import direct_commands as commands
 from agent.dialogue import replies, spelling
 from agent.dialogue.decision import Action, Answer, Decision, Missing, Outcome, Turn
@@ -31,7 +33,8 @@ from nlu.understanding import Act
 from sim.program import Op
 
 TARGET_ONLY_KINDS = {Kind.REQUEST, Kind.NO_INFO, Kind.COMMAND}
-PARTS = re.compile(r"\s*,?\s*\band (?:then )?(?:also )?", re.IGNORECASE)  # "X for me and Y for Furong"
+# "X for me and Y for Furong", "the apple, the cup and the book"
+PARTS = re.compile(r"\s*,\s*(?:and )?(?:then )?(?:also )?|\s*\band (?:then )?(?:also )?", re.IGNORECASE)
 WORLD_ACTS = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
               Act.OUT_OF_SCOPE}  # answered from the world as it is, the open question kept
 ABOUT_NOTHING = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
@@ -51,6 +54,7 @@ class Session:
     log: SessionLog | None = None
     memory: Memory | None = None   # what each person meant in past sessions; None: sessions start cold
     program: commands.Program = commands.Program()   # direct commands recorded for replay
+    handed: RequestState | None = None   # the request a direct hand-over just closed: "no, not that" reopens it
     world: World = field(init=False)   # the table, the hand and who has what, as turns go by
 
     def __post_init__(self) -> None:
@@ -121,6 +125,7 @@ class DialogueManager:
             session.memory.record(session.speaker, events_of(session.request, decided.request, decided.decision))
         outcome = self._act(decided.decision)
         session.request = None if decided.closed_rr is not None else decided.request
+        session.handed = decided.request if decided.decision.direct and outcome.success else None
         session.turns += 1
         if decided.closed_rr is not None:
             session.rrs.append(decided.closed_rr)
@@ -145,6 +150,8 @@ class DialogueManager:
     # -- decide -------------------------------------------------------------------------------
     def _decide(self, u: Understanding, request: RequestState | None, pointing: Evidence | None = None,
                 spot: tuple[float, float] | None = None) -> Decided:
+        if self.session.handed is not None and self._turns_down(u):
+            return self._taken_back(u, self.session.handed)
         if self._conversation(u):
             return self._conversational(u, request)
         if pointing is not None and not u.item and u.kind is not Kind.COMMAND and u.deictic:
@@ -172,7 +179,10 @@ class DialogueManager:
             if u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE} or (u.kind is Kind.NO_INFO and not u.item):
                 return Decided(Decision(Action.NOTHING_PENDING), request)
             return self._start(u, pointed=pointing)
+        return self._answered_offer(u, request, pointing)
 
+    def _answered_offer(self, u: Understanding, request: RequestState, pointing: Evidence | None) -> Decided:
+        """What is said to the open proposal or choice question."""
         if u.kind is Kind.YES:
             if len(request.offered) > 1:  # "yes" to "the bottle or the cup?" chooses nothing
                 return Decided(Decision(Action.ASK_CHOICE, request.offered, request.target), request)
@@ -191,6 +201,19 @@ class DialogueManager:
             return self._refine(u, request)
         # "Actually, I'm thirsty", "oh wait, it's raining": a sentence that answers nothing is a new request
         return self._start(u, abandoned=request, pointed=pointing)
+
+    @staticmethod
+    def _turns_down(u: Understanding) -> bool:
+        """Whether the words say no to what was just handed over ("no, not that", "no, something
+        sour"); "no, it's for Furong" passes it on instead, and "put it back" only undoes it."""
+        return u.kind in {Kind.NO, Kind.OTHER_ONE, Kind.NO_INFO} and u.act is Act.REQUEST and not (u.target and not u.item)
+
+    def _taken_back(self, u: Understanding, handed: RequestState) -> Decided:
+        """A "no" right after a direct hand-over: the object goes back on the table, the request
+        is open again, and the words are read as the answer to that object proposed."""
+        self.session.rrs.pop()  # the request was closed as met; it is not
+        decided = self._answered_offer(u, handed, None)
+        return replace(decided, decision=replace(decided.decision, taken_back=handed.offered[0]))
 
     def _conversation(self, u: Understanding) -> bool:
         """Whether the act is answered as such: an act that names an object on the table asks for
@@ -260,21 +283,41 @@ class DialogueManager:
         return Decided(Decision(Action.HAND_OVER, (last.item,), u.target, passed_from=last.to), request)
 
     def _plan(self, u: Understanding) -> tuple[Delivery, ...]:
-        """"The apple for me and the book for Furong": each part that names one object on the
-        table is a hand-over, for whom it names or for whom the part before it named."""
-        if (u.request_type is not RequestType.CLEAR or len(named(u.item.words, self.table)) < 2
-                or len(PARTS.split(u.text)) < 2):
-            return ()  # "it's raining cats and dogs" names two objects, and asks for neither
+        """"The apple for me and the book for Furong", "I'm thirsty and Furong wants something to
+        read": each part that names one object on the table, or says who wants something in a
+        sentence the policy would answer with one object, is a hand-over, for whom it names or
+        for whom the part before it named."""
+        texts = [text for text in PARTS.split(u.text) if text.strip()]
+        if not u.item or len(texts) < 2:
+            return ()
         session = self.session
         plan, to = [], session.speaker
-        for text in PARTS.split(u.text):
+        for text in texts:
             part = spelling.corrected(understand(text, session.users, session.speaker, None, None),
                                       self.vocabulary)
-            items = named(part.item.words, self.table) - {d.item for d in plan}
             to = part.target or to
-            if len(items) == 1:
-                plan.append(Delivery(next(iter(items)), to))
+            item = self._part_item(part, to, frozenset(d.item for d in plan), u.request_type)
+            if item is not None:
+                plan.append(Delivery(item, to))
         return tuple(plan) if len(plan) > 1 else ()
+
+    def _part_item(self, part: Understanding, to: str, planned: frozenset[str],
+                   whole: RequestType | None) -> str | None:
+        """The one object a part of a plan asks for: the one it names, else, for a sentence that
+        says who wants it ("Furong wants something to read"), the one object the policy proposes
+        on its words alone; none when an earlier part has it ("I'm thirsty, can I have the
+        bottle?" asks once). A feeling, in the part or the `whole` utterance, names things in
+        passing ("so many books to carry and my bag is full")."""
+        passing = RequestType.FEELING in {part.request_type, whole}
+        names = frozenset() if passing else named(part.item.words, self.table)
+        if names or not part.item:
+            return next(iter(names)) if len(names) == 1 and not names <= planned else None
+        if part.kind is not Kind.REQUEST or not part.clause or part.target is None:
+            return None  # a sentence that says who wants it, not a fragment ("and a bag")
+        request = RequestState(queries=(query_of(part),), target=to)
+        move = next_move(self.policy, self._ranking(request), request)
+        fits = move.action in {Action.PROPOSE, Action.HAND_OVER} and move.items[0] not in planned
+        return move.items[0] if fits else None
 
     def _planned(self, u: Understanding, request: RequestState) -> Decided | None:
         """An answer to a proposed plan: yes carries it out, no drops it, and a correction that
@@ -309,6 +352,10 @@ class DialogueManager:
             decided = self._propose_plan(request, plan)
             return replace(decided, decision=replace(decided.decision, dropped=abandoned.offered if abandoned else ()))
         by_name = named(u.item.words, self.table) - request.rejected
+        if len(by_name) == 1 and request.kind is None:  # a command that names the object ("pass the teddy bear")
+            request = replace(request, kind=RequestType.CLEAR)
+        if not by_name and u.item.head and u.request_type is not RequestType.FEELING:
+            by_name = set(spelling.kinds_of(u.item.head, self.table)) - request.rejected  # "some veg": the carrot
         # a request that names one object on the table ("I'd rather have the broccoli") proposes it
         decided = (self._offer(request, tuple(by_name), self._ranking(request)) if len(by_name) == 1
                    else self._propose(request))
@@ -318,10 +365,13 @@ class DialogueManager:
         missing = self._missing(u)
         if missing is None:
             return decided
-        if decided.decision.action in {Action.NOTHING_FITS, Action.GIVE_UP}:
+        if decided.decision.action in {Action.NOTHING_FITS, Action.GIVE_UP} and not self._says_use(u, missing):
             # nothing else does its job: say so, and leave the request closed
             return Decided(Decision(Action.NOT_HERE, target=decided.decision.target, missing=missing,
                                     dropped=decided.decision.dropped), None, decided.ranking)
+        if decided.decision.direct:  # a stand-in for what is not there is asked about, never handed over at once
+            return replace(decided, decision=replace(decided.decision, action=Action.PROPOSE, direct=False,
+                                                     missing=missing), closed_rr=None)
         return replace(decided, decision=replace(decided.decision, missing=missing))
 
     def _missing(self, u: Understanding) -> Missing | None:
@@ -339,12 +389,19 @@ class DialogueManager:
             return Missing(said, world.holder(name))
         head = u.item.head
         asks_for_something = any(w.strip(",.!?").lower() in PLACEHOLDERS for w in u.text.split())
-        unheard = (u.item.verb is None and head not in self.vocabulary.known
-                   and not asks_for_something)  # a thing nobody here ever mentioned; not "something for my desk"
+        unheard = (u.item.verb is None and head not in self.vocabulary.known and not asks_for_something
+                   and not spelling.kinds_of(head, self.catalog.names))  # not "something for my desk", "some veg"
         asked_where = u.act is Act.ASK_WHERE and u.reference.head_kind == "noun"  # "where are my glasses?"
-        if head and head.isalpha() and (unheard or asked_where):
+        other = u.request_type is RequestType.CLEAR and spelling.other_thing(words, head, world.table)  # "a hammer"
+        if head and head.isalpha() and (unheard or asked_where or other):
             return Missing(head)
         return None
+
+    def _says_use(self, u: Understanding, missing: Missing) -> bool:
+        """Whether the words say more than the missing object's name ("some work done on a
+        computer"): what it is for may still fit something here."""
+        return any(w != missing.words and w not in STOP_WORDS and not named((w,), self.catalog.names)
+                   for w in u.item.words)
 
     @property
     def table(self) -> tuple[str, ...]:
@@ -392,6 +449,8 @@ class DialogueManager:
         if move.action is Action.NOTHING_FITS:
             request = request.offering(move.items)
             return Decided(Decision(Action.NOTHING_FITS, move.items, request.target), request, ranking)
+        if move.action is Action.HAND_OVER:
+            return self._offer(request, move.items, ranking)
         if move.action is Action.ASK_OPEN:
             beliefs = dict(zip(ranking.items, ranking.probabilities))
             question = open_question(move.items, tuple(beliefs[i] for i in move.items), self.catalog)
@@ -400,9 +459,14 @@ class DialogueManager:
                            request, ranking)
         return self._offer(request, move.items, ranking)
 
-    @staticmethod
-    def _offer(request: RequestState, items: tuple[str, ...], ranking: Ranking) -> Decided:
+    def _offer(self, request: RequestState, items: tuple[str, ...], ranking: Ranking) -> Decided:
+        """Put the items forward; a request's first, confident object is handed over at once."""
+        at_once = (len(items) == 1 and may_hand_over(request)
+                   and self.policy.confident(ranking, items[0], request.kind))
         request = request.offering(items, choice=len(items) > 1)
+        if at_once:
+            return Decided(Decision(Action.HAND_OVER, items, request.target, direct=True), request, ranking,
+                           closed_rr=1.0 / request.offers)
         action = Action.ASK_CHOICE if len(items) > 1 else Action.PROPOSE
         return Decided(Decision(action, items, request.target), request, ranking)
 
@@ -465,6 +529,8 @@ class DialogueManager:
 
     def _act(self, decision: Decision) -> Outcome | None:
         session = self.session
+        if decision.taken_back is not None:  # the world's record, as for undo
+            session.world = session.world.undoing()
         if decision.action in commands.COMMAND_ACTIONS:
             outcome, session.program = commands.act(decision, self.robot, session.program)
             if outcome.success and decision.step is not None:
@@ -507,7 +573,14 @@ class DialogueManager:
 def next_move(policy: Policy, ranking: Ranking, request: RequestState) -> Move:
     """The policy's move on a request's ranking, given what the dialogue has asked so far."""
     return policy.move(ranking, may_choose=not request.asked_choice, may_ask=not request.asked_open,
-                       pointed=request.pointed is not None, described=bool(request.queries))
+                       pointed=request.pointed is not None, described=bool(request.queries),
+                       may_hand_over=may_hand_over(request), kind=request.kind)
+
+
+def may_hand_over(request: RequestState) -> bool:
+    """A confident object may be handed over without asking only as the request's first offer,
+    and only on words (the hand-over margin is calibrated on words, not on pointing)."""
+    return request.offers == 0 and request.pointed is None
 
 
 def query_of(u: Understanding) -> Query:
@@ -521,5 +594,5 @@ def opening_request(u: Understanding, speaker: str, scene: tuple[str, ...],
     less what it rules out ("not the fork"), for whom it names or the speaker."""
     pointing_only = pointed is not None and not u.item and u.kind is not Kind.COMMAND and u.deictic
     return RequestState(queries=() if pointing_only else (query_of(u),), target=u.target or speaker,
-                        rejected=frozenset() if pointing_only else ruled_out(u.negated, scene),
+                        kind=u.request_type, rejected=frozenset() if pointing_only else ruled_out(u.negated, scene),
                         pointed=pointed)

@@ -4,7 +4,10 @@ The candidate set is a split conformal prediction set (Ren et al. 2023, "Robots 
 help"): an object's nonconformity is how far it trails the best object, in standardised score
 units; on the dev requests, the nonconformity of the closest acceptable object is recorded, and
 its finite-sample quantile at the chosen level is the set's width. A set of one object is
-proposed, a small one offered as a choice, a larger one narrowed by an open question.
+proposed, a small one offered as a choice, a larger one narrowed by an open question. A lone
+candidate that leads the runner-up by a margin calibrated for its request type on the dev requests
+and dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still
+say "no, not that").
 """
 from __future__ import annotations
 
@@ -16,6 +19,7 @@ from pathlib import Path
 from agent.dialogue.decision import Action
 from grounding.ranking import Ranking
 from grounding.store import write_atomic
+from nlu.understanding import RequestType
 
 MAX_OFFERS = 6
 MAX_CHOICE = 3  # a choice question names at most this many objects; more is asked openly
@@ -36,12 +40,41 @@ def nonconformity(ranking: Ranking, wanted: tuple[str, ...]) -> float:
     return round(min(trailing), 6) if trailing else math.inf
 
 
+def lead_of(ranking: Ranking, item: str) -> float:
+    """How far `item` leads the runner-up (minus infinity when it is not the best object)."""
+    return ranking.gap if item == ranking.best else -math.inf
+
+
 @dataclass(frozen=True)
 class Opening:
     """A request's first ranking, as the report sees it: how far what is wanted trails the best
     object (its conformal score), and how far the best leads the runner-up."""
     nonconformity: float
     lead: float
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """A request's first yes/no proposal, as the confident hand-over rule sees it: how far the
+    proposed object led the runner-up, whether it was what the person wanted (for them), and the
+    request's type as the classifier said it."""
+    lead: float
+    right: bool
+    kind: RequestType | None
+
+
+@dataclass(frozen=True)
+class HandOverLeads:
+    """Per request type (group-conditional: a feeling's lead means less than a clear request's),
+    the lead from which a request's first lone candidate is handed over without asking."""
+    clear: float = math.inf
+    vague: float = math.inf
+    feeling: float = math.inf
+    untyped: float = math.inf   # the classifier gave the request no type
+
+    def of(self, kind: RequestType | None) -> float:
+        return {RequestType.CLEAR: self.clear, RequestType.VAGUE: self.vague,
+                RequestType.FEELING: self.feeling, None: self.untyped}[kind]
 
 
 @dataclass(frozen=True)
@@ -62,6 +95,8 @@ class Policy:
     max_offers: int = MAX_OFFERS
     confidence: float | None = None         # the level choice_gap is the conformal width at
     nonconformity: tuple[float, ...] = ()   # dev requests: how far the closest acceptable object trailed
+    # A request's first lone candidate that leads the runner-up by at least this is handed over at once.
+    hand_over: HandOverLeads = HandOverLeads()
 
     def at_confidence(self, level: float) -> "Policy":
         """The policy whose candidate sets hold a wanted object with probability `level`."""
@@ -77,11 +112,19 @@ class Policy:
         """The conformal prediction set, best first."""
         return tuple(item for item, score in zip(ranking.items, ranking.scores) if self.within(ranking.salience - score))
 
+    def confident(self, ranking: Ranking, item: str, kind: RequestType | None) -> bool:
+        """Whether `item` is clear enough to hand over without asking: it is the best object and
+        leads the runner-up by the margin calibrated for the request's type."""
+        return lead_of(ranking, item) >= self.hand_over.of(kind)
+
     def move(self, ranking: Ranking, may_choose: bool = True, may_ask: bool = True,
-             pointed: bool = False, described: bool = True) -> Move:
+             pointed: bool = False, described: bool = True, may_hand_over: bool = False,
+             kind: RequestType | None = None) -> Move:
         """The decision a ranking calls for. `may_choose` / `may_ask`: no choice / open question
         was asked yet; `pointed`: a pointing gesture says what the person means, so "nothing
-        fits" does not apply; `described`: words said what is wanted (not "give me this" alone)."""
+        fits" does not apply; `described`: words said what is wanted (not "give me this" alone);
+        `may_hand_over`: nothing was put forward yet, so a confident object (for a request of
+        type `kind`) may be handed over."""
         if not ranking.items:
             return Move(Action.GIVE_UP, ())
         if pointed and not described:  # the set's width is calibrated on words, and none were said
@@ -90,7 +133,8 @@ class Policy:
             return Move(Action.NOTHING_FITS, ranking.items[:1])
         candidates = self.candidates(ranking)
         if len(candidates) == 1:
-            return Move(Action.PROPOSE, candidates)
+            confident = may_hand_over and self.confident(ranking, candidates[0], kind)
+            return Move(Action.HAND_OVER if confident else Action.PROPOSE, candidates)
         if len(candidates) > MAX_CHOICE and may_ask:
             return Move(Action.ASK_OPEN, candidates)
         if may_choose:
@@ -107,4 +151,5 @@ class Policy:
     @classmethod
     def of(cls, record: dict) -> "Policy":
         """A policy from its JSON record (lists back to tuples)."""
-        return cls(**{**record, "nonconformity": tuple(record.get("nonconformity", ()))})
+        return cls(**{**record, "nonconformity": tuple(record.get("nonconformity", ())),
+                      "hand_over": HandOverLeads(**record.get("hand_over", {}))})

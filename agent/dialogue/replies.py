@@ -35,8 +35,11 @@ def listed(items: tuple[str, ...] | list[str]) -> str:
 
 def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker: str,
           request: RequestState | None) -> str:
-    """What the agent says; a dropped question and an object that is not there are said first."""
+    """What the agent says; an object taken back, a dropped question and an object that is not
+    there are said first."""
     notes = []
+    if decision.taken_back is not None:
+        notes.append(f"Sorry: I took the {decision.taken_back} back, it is on the table again.")
     if decision.dropped:
         notes.append(f"OK, not {' or '.join(f'the {item}' for item in decision.dropped)} then.")
     if decision.missing is not None:

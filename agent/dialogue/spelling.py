@@ -1,5 +1,6 @@
 """Misspelt object words ("bananna", "sissors", "ornage"), read against the catalog's names and
-aliases.
+aliases; and what kind of thing an object word names (WordNet): "veg" names the carrot, and a
+"hammer" is nothing the catalog has.
 
 An item word is corrected only when it is no word the agent knows (the catalog's names, aliases
 and knowledge, the training corpus's words, GloVe's 400,000 words: "class" is no misspelt "glass")
@@ -17,6 +18,7 @@ from rapidfuzz.distance import OSA
 
 from grounding.catalog import load_catalog
 from grounding.embeddings import word_vectors
+from grounding.wordnet import PLANT, wordnet
 from nlu.model import NluModel
 from nlu.understanding import Understanding
 
@@ -30,7 +32,7 @@ class Vocabulary:
     known: frozenset[str]          # the catalog's and the request corpus's words
 
     def spelt_right(self, word: str) -> bool:
-        return word in self.known or word in word_vectors().row
+        return word in self.known or word in word_vectors()
 
 
 @lru_cache(maxsize=1)
@@ -80,3 +82,54 @@ def _closest(word: str, vocabulary: Vocabulary) -> str | None:
     if not close or len(close) > 1 and close[1][1] == close[0][1]:
         return None  # nothing close, or two words equally close: no guess
     return close[0][0]
+
+
+# -- what kind of thing a word names (WordNet) --------------------------------------------------
+@lru_cache(maxsize=1024)
+def _kinds(name: str) -> frozenset[int]:
+    """The WordNet sense an object called `name` (or its last word: "sports ball") has, as
+    grounding/knowledge.py picks it (the first thing one can hold, not the plant: the banana on a
+    table is the fruit), and every sense above it: a carrot is a root vegetable, a vegetable, ..."""
+    wn = wordnet()
+    things = [s for s in wn.synsets(name if wn.lemma(name) else name.split()[-1]) if s.physical]
+    things = [s for s in things if s.lexfile != PLANT] or things
+    found: set[int] = set()
+    todo = [s.offset for s in things[:1]]
+    while todo:
+        offset = todo.pop()
+        if offset not in found:
+            found.add(offset)
+            todo += wn.synset(offset, "n").hypernyms
+    return frozenset(found)
+
+
+def _senses(word: str) -> frozenset[int]:
+    return frozenset(s.offset for s in wordnet().synsets(word) if s.physical)
+
+
+def kinds_of(word: str, names: tuple[str, ...]) -> tuple[str, ...]:
+    """The objects (by catalog name, with their aliases) that are a kind of what the word names:
+    "veg" names the carrot, "fruit" the banana; a word for no thing names none."""
+    senses = _senses(word)
+    catalog = load_catalog()
+    return tuple(name for name in names if senses and any(
+        senses & _kinds(label) for label in (name, *catalog.item(name).aliases)))
+
+
+def other_thing(words: tuple[str, ...], head: str | None, names: tuple[str, ...]) -> bool:
+    """Whether the words ask for a thing the catalog has nothing of ("a hammer", "a pillow"): the
+    head's usual sense is a thing one can hold, and no word names a catalog object, a kind some
+    catalog object is ("veg"), or is said in what the catalog knows of the objects `names` ("a
+    drink" is what a bottle is for)."""
+    if head is None or not _first_is_thing(head):
+        return False
+    labels, _, _ = _catalog_words()
+    catalog = load_catalog()
+    knowledge = {w.strip(".,'").lower() for name in names for item in (catalog.item(name),)
+                 for phrase in (*item.uses, *item.needs, item.description, *item.hypernyms) for w in phrase.split()}
+    return not any(w in labels or w in knowledge or kinds_of(w, catalog.names) for w in words)
+
+
+def _first_is_thing(word: str) -> bool:
+    senses = wordnet().synsets(word)
+    return bool(senses) and senses[0].physical

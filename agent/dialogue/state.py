@@ -7,12 +7,14 @@ from agent.dialogue.decision import OpenQuestion
 from agent.dialogue.world import Delivery
 from grounding.fusion import Evidence
 from grounding.ranking import Query
+from nlu.understanding import RequestType
 
 
 @dataclass(frozen=True)
 class RequestState:
     queries: tuple[Query, ...]               # every utterance that described the item (Eq. 4)
     target: str
+    kind: RequestType | None = None          # the opening's request type (clear, vague, feeling)
     rejected: frozenset[str] = frozenset()   # turned down, or ruled out ("not the fork")
     offered: tuple[str, ...] = ()            # what the open question offers (1 = proposal, 2-3 = choice)
     offers: int = 0                          # proposals and choice questions made so far

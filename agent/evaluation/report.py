@@ -7,8 +7,9 @@ relative path: RR distributions per request type (li2021 Fig. 3, ours vs the Min
 baseline), scenario-specific MRR grouped by category (Fig. 4), slot accuracy (Eq. 5) per type,
 proposals / turns per simulated episode, ranker vs baseline MRR per type, the confusion
 matrices of the NLU's two classifiers, the clarification trade-off against the conformal
-level, the candidate sets' coverage and help rate, and a table against the paper's published
-numbers.
+level, the candidate sets' coverage and help rate, wrong hand-overs against confirmations saved
+by the lead from which a request is handed over without asking, and a table against the paper's
+published numbers.
 
 The lead wires `register(subparsers)` into agent/cli.py; the handler returns the exit code and
 raises agent.evaluation.cases.InputError for missing or bad input files (cli.main prints it, exit 2).
@@ -359,6 +360,54 @@ def asking_sections(learning: "Learning", results: list, openings: dict[str, lis
     ]
 
 
+def _kind_name(kind) -> str:
+    return kind.value if kind is not None else "untyped"
+
+
+def plot_hand_over(curve: list, leads, out: Path) -> str:
+    """Per request type, wrong hand-overs against turns saved as the lead threshold moves
+    (fitting.HandOverPoint rows), the chosen lead ringed."""
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for kind in dict.fromkeys(p.kind for p in curve):
+        points = [p for p in curve if p.kind == kind]
+        line, = ax.plot([p.saved for p in points], [p.wrong for p in points], "o-", ms=3, label=_kind_name(kind))
+        chosen = [p for p in points if p.threshold >= leads.of(kind)]
+        if chosen:
+            ax.plot([chosen[0].saved], [chosen[0].wrong], "o", ms=9, mfc="none", color=line.get_color())
+    ax.set_xlabel("confirmations saved (dev requests + dev dialogues)")
+    ax.set_ylabel("wrong hand-overs")
+    ax.set_title("over the lead threshold (ringed: the chosen one)", fontsize=9)
+    ax.legend(fontsize=8)
+    return _save(fig, out, "hand_over.png")
+
+
+def hand_over_section(learning: "Learning", out: Path) -> Section:
+    """Issue 14 point 7: the confident hand-over's thresholds, from their curves on dev."""
+    leads, curve = learning.learned.policy.hand_over, list(learning.hand_over)
+    if not curve:
+        return Section("Handing over without asking", "The calibration holds no hand-over curve.")
+    kinds = list(dict.fromkeys(p.kind for p in curve))
+    chosen = ", ".join(f"{_kind_name(kind)} {leads.of(kind):.2f}" for kind in kinds)
+    cell = {(p.kind, p.threshold): p for p in curve}
+    return Section(
+        "Handing over without asking",
+        "A clear request's first lone candidate is handed over without \"Do you mean...?\" when it leads "
+        "the runner-up by the threshold (standardised score units); the person can still say "
+        "\"no, not that\", and the agent takes it back and goes on. Over the threshold: the first yes/no "
+        "proposals of the dev requests (corpora/dev/dev.jsonl) and of the simulated dev dialogues "
+        "(corpora/episodes/dev.jsonl) that would be handed over wrongly, and the confirmations saved (each a "
+        "turn of the person). The rule: only a clear request (it names the object, or a command names it) is "
+        "handed over at once; its threshold is the lowest with no wrong hand-over on dev, plus a margin for leads not seen there "
+        f"(agent/learning/fitting.py); vague, feeling and untyped requests are always confirmed. Chosen: {chosen}. Each cell: wrong "
+        "hand-overs / confirmations saved, on the dev requests + the dev dialogues.",
+        image=plot_hand_over(curve, leads, out),
+        table=(["lead threshold", *[_kind_name(kind) for kind in kinds]],
+               [[f"{t:g}", *[f"{cell[kind, t].wrong_requests}+{cell[kind, t].wrong_dialogues} / "
+                             f"{cell[kind, t].saved_requests}+{cell[kind, t].saved_dialogues}" for kind in kinds]]
+                for t in dict.fromkeys(p.threshold for p in curve)]))
+
+
 def plot_sessions(rrs: list[float], out: Path) -> str:
     plt = _plt()
     fig, ax = plt.subplots(figsize=(5.5, 3.2))
@@ -535,6 +584,7 @@ class Learning:
     learned: Learned
     cv_mrr: dict[str, float]          # the ranker's cross-validated MRR per type
     trade_off: tuple                  # the simulated dev dialogues at each level (fitting.LevelTradeOff)
+    hand_over: tuple = ()             # the confident hand-over rule at each lead (fitting.HandOverPoint)
 
 
 def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: Path | None = None,
@@ -628,6 +678,7 @@ def build_report(corpora: list[Path], out: Path, learning: Learning, episodes: P
 
     openings = {f"episodes {episodes.name}": simulate.openings(episode_list, learned)} if episode_list else {}
     report.sections += asking_sections(learning, results, openings, out)
+    report.sections.append(hand_over_section(learning, out))
     tick()
 
     if episode_results:

@@ -204,23 +204,28 @@ QUESTIONS = frozenset({Action.ASK_CHOICE, Action.ASK_OPEN})
 @dataclass(frozen=True)
 class DecisionSummary:
     """The first decisions of one request type: success (an acceptable object proposed, handed
-    over, or among those a question offers or narrows) and help rate (the share asked about)."""
+    over, or among those a question offers or narrows), help rate (the share asked about), and
+    the share handed over at once (without asking), and of all, those handed over wrongly."""
     type: str
     n: int
     success: float
     help_rate: float
     mrr: float
+    at_once: float = 0.0
+    wrong_at_once: float = 0.0
 
 
 def decision_summary(results: list[CaseResult], policy: Policy) -> list[DecisionSummary]:
     summaries = []
     for name, group in by_type(results):
         moves = [r.first_move(policy) for r in group]
+        hits = [bool(set(m.items) & set(r.analysis.case.expected)) for m, r in zip(moves, group)]
+        at_once = [m.action is Action.HAND_OVER for m in moves]
         summaries.append(DecisionSummary(
-            name, len(group),
-            sum(bool(set(m.items) & set(r.analysis.case.expected)) for m, r in zip(moves, group)) / len(group),
+            name, len(group), sum(hits) / len(group),
             sum(m.action in QUESTIONS for m in moves) / len(group),
-            sum(r.rr for r in group) / len(group)))
+            sum(r.rr for r in group) / len(group),
+            sum(at_once) / len(group), sum(a and not h for a, h in zip(at_once, hits)) / len(group)))
     return summaries
 
 

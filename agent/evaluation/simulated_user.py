@@ -15,11 +15,17 @@ The simulated person says `opening`, then answers every question truthfully and 
     open question ("What will you use it for?") -> the goal's own catalog knowledge of that
                                                  facet: one of its uses, kinds or its colour
                                                  (which one: by the episode's id)
+    hand-over without asking, of the goal for the target -> success
+    hand-over without asking, of anything else           -> answered as a proposal of it: the
+                                                            agent takes it back and goes on, or
+                                                            passes it on to the target
 The episode succeeds when the agent hands the goal to the target within MAX_PROPOSALS
 proposals (a choice question counts as a proposal, and as a question; an open question as a
-question only). It fails on a wrong hand-over, on "nothing fits", "give up", "not understood",
-or anything else that ends the request without the goal. Every utterance of the person is a
-turn: the cost of a question is the turn it takes.
+question only; a hand-over without asking, or an object passed on to another person, as a
+proposal, and a wrong hand-over without asking also as wrong at once).
+It fails on a wrong hand-over that was asked for (the person said yes or chose it), on "nothing
+fits", "give up", "not understood", or anything else that ends the request without the goal.
+Every utterance of the person is a turn: the cost of a question is the turn it takes.
 """
 from __future__ import annotations
 
@@ -45,7 +51,7 @@ from agent.evaluation.cases import (
     check_scene,
     json_lines,
 )
-from agent.dialogue.policy import Opening, nonconformity
+from agent.dialogue.policy import Opening, Proposal, lead_of, nonconformity
 from agent.dialogue.questions import facet_values
 from agent.evaluation.sweep import each, sweep
 from grounding.catalog import Item, load_catalog
@@ -77,6 +83,9 @@ class EpisodeResult:
     questions: int = 0
     turns: list[dict] = field(default_factory=list)
     reason: str = ""
+    at_once: int = 0        # hand-overs without asking (counted among the proposals)
+    wrong_at_once: int = 0  # of those, the wrong ones (taken back or passed on)
+    first: Proposal | None = None   # the first yes/no proposal or hand-over without asking
 
     @property
     def rr(self) -> float:
@@ -89,7 +98,8 @@ class EpisodeResult:
 
     def record(self) -> dict:
         return {"id": self.id, "success": self.success, "proposals": self.proposals,
-                "questions": self.questions, "turns": self.turns}
+                "questions": self.questions, "at_once": self.at_once, "wrong_at_once": self.wrong_at_once,
+                "turns": self.turns}
 
 
 # -- reading --------------------------------------------------------------------------------
@@ -167,8 +177,16 @@ def run_episode(episode: Episode, learned: Learned, memory: Memory | None = None
         decision = turn.decision
         result.turns.append({"user": text, "agent": turn.reply, "action": decision.action.value})
         action = decision.action
-        if action is Action.HAND_OVER:
-            right = decision.item == episode.goal and decision.target == episode.target
+        right = decision.item == episode.goal and decision.target == episode.target
+        if result.proposals == 0 and (action is Action.PROPOSE or decision.direct) and turn.ranking is not None:
+            proposed = manager.session.request or manager.session.handed  # neither after a failed hand-over
+            result.first = Proposal(lead_of(turn.ranking, decision.item), right, proposed.kind if proposed else None)
+        if decision.direct or decision.passed_from is not None:  # handed over without a question
+            result.proposals += 1
+        if decision.direct:
+            result.at_once += 1
+            result.wrong_at_once += not right
+        if action is Action.HAND_OVER and (right or not decision.direct):
             ok = right and (turn.outcome is None or turn.outcome.success)
             result.success = ok
             if not right:
@@ -189,10 +207,10 @@ def run_episode(episode: Episode, learned: Learned, memory: Memory | None = None
             action = decision.action
         elif action is Action.ASK_OPEN:
             result.questions += 1
-        elif not (decision.proposes or action is Action.ASK_CHOICE):
+        elif not (decision.proposes or action is Action.ASK_CHOICE or decision.direct):
             result.reason = action.value
             return result
-        else:
+        elif not decision.direct:
             result.proposals += 1
             result.questions += action is Action.ASK_CHOICE
         if result.proposals > MAX_PROPOSALS:
@@ -236,6 +254,8 @@ class Summary:
     mean_questions: float
     mrr: float
     mean_turns: float = 0.0   # the person's utterances per dialogue, the opening included
+    at_once: int = 0          # hand-overs without asking (each also counted as a proposal)
+    wrong_at_once: int = 0    # of those, the wrong ones (taken back or passed on)
 
     @property
     def success_rate(self) -> float:
@@ -250,7 +270,8 @@ def summarise(results: list[EpisodeResult]) -> Summary:
         mean_proposals=sum(r.proposals for r in results) / n if n else 0.0,
         mean_questions=sum(r.questions for r in results) / n if n else 0.0,
         mrr=sum(r.rr for r in results) / n if n else 0.0,
-        mean_turns=sum(r.said for r in results) / n if n else 0.0)
+        mean_turns=sum(r.said for r in results) / n if n else 0.0,
+        at_once=sum(r.at_once for r in results), wrong_at_once=sum(r.wrong_at_once for r in results))
 
 
 def write_results(results: list[EpisodeResult], path: Path) -> None:
@@ -277,11 +298,12 @@ def run_episodes(path: Path, learned: Learned, out: Path | None = None, quiet: b
                                        for _, r in failures]}))
         return summary
     table = Table(title=f"handover simulate {path}")
-    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR"):
+    for column in ("episodes", "success rate", "mean proposals", "mean questions", "mean turns", "MRR",
+                   "handed at once", "of them wrong"):
         table.add_column(column, justify="right")
     table.add_row(str(summary.episodes), f"{summary.success_rate:.1%} ({summary.successes})",
                   f"{summary.mean_proposals:.2f}", f"{summary.mean_questions:.2f}",
-                  f"{summary.mean_turns:.2f}", f"{summary.mrr:.3f}")
+                  f"{summary.mean_turns:.2f}", f"{summary.mrr:.3f}", str(summary.at_once), str(summary.wrong_at_once))
     console.print(table)
     if failures:
         failed = Table(title="failed episodes")

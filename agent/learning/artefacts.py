@@ -8,7 +8,7 @@ from __future__ import annotations
 import hashlib
 import json
 import logging
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
@@ -87,7 +87,7 @@ def build_ranker(progress: Progress | None = None) -> RankerModel:
 def _save(model: RankerModel, fingerprint: str) -> None:
     record = {"fingerprint": fingerprint, "features": list(FEATURES),
               "weights": [float(w) for w in model.weights],
-              "policy": model.policy.__dict__, "cross_validated_mrr": model.cv_mrr,
+              "policy": asdict(model.policy), "cross_validated_mrr": model.cv_mrr,
               "nothing_fits_caught": model.nothing_fits_caught}
     write_atomic(ranker_path(), json.dumps(record, indent=2).encode())
 
@@ -201,18 +201,27 @@ def train_all(jobs: int = 1) -> tuple[nlu_model.NluModel, RankerModel]:
 def _policy_fingerprint() -> str:
     # the simulated dialogues' outcomes also hang on how the manager decides and grounds
     return _digest(_attribute_fingerprint() + _act_fingerprint(), (FIT_EPISODES,),
-                   (fitting, simulated_user, manager, policy_module, questions, understand, ground))
+                   (fitting, simulated_user, evaluate, manager, policy_module, questions, understand, ground))
 
 
-def _calibration_record(record: dict) -> tuple[Policy, tuple[fitting.LevelTradeOff, ...]]:
-    return Policy.of(record["policy"]), tuple(fitting.LevelTradeOff(**t) for t in record["levels"])
+@dataclass(frozen=True)
+class Calibration:
+    policy: Policy
+    levels: tuple[fitting.LevelTradeOff, ...]     # the simulated dev dialogues at each level tried
+    hand_over: tuple[fitting.HandOverPoint, ...]  # the confident hand-over rule at each lead tried
+
+
+def _calibration_record(record: dict) -> Calibration:
+    return Calibration(Policy.of(record["policy"]), tuple(fitting.LevelTradeOff(**t) for t in record["levels"]),
+                       tuple(fitting.HandOverPoint.of(p) for p in record["hand_over"]))
 
 
 @lru_cache(maxsize=1)
-def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> tuple[Policy, tuple[fitting.LevelTradeOff, ...]]:
-    """The ranker's policy with its conformal candidate sets calibrated on the dev requests and
-    the default level chosen on the simulated dev dialogues (on `jobs` workers when it must
-    be), and those dialogues' trade-off at each level tried."""
+def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> Calibration:
+    """The ranker's policy with its conformal candidate sets calibrated on the dev requests, the
+    default level chosen on the simulated dev dialogues (on `jobs` workers when it must be) and
+    the confident hand-over's lead on both; those dialogues' trade-off at each level tried, and
+    the hand-over rule's at each lead."""
     path = cache_dir() / "policy.json"
     fingerprint = _policy_fingerprint()
     try:
@@ -228,17 +237,20 @@ def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> tuple[Policy, 
     learned = Learned(GroundingModel(model.weights, attribute_model()), model.policy, act_model())
     with Progress(transient=True) as progress:
         analyses = evaluate.analyse(eval_cases(FIT_CORPUS), learned.grounding.words, progress)
-        scores = tuple(evaluate.score(a, learned.grounding).opening().nonconformity for a in analyses)
-        learned = fitting.with_nonconformity(learned, scores)
-        level, table = fitting.calibrate_confidence(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
-    policy = learned.policy.at_confidence(level)
-    record = {"fingerprint": fingerprint, "policy": asdict(policy), "levels": [asdict(t) for t in table]}
+        results = [evaluate.score(a, learned.grounding) for a in analyses]
+        learned = fitting.with_nonconformity(learned, tuple(r.opening().nonconformity for r in results))
+        chosen = fitting.calibrate_confidence(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
+    policy = learned.policy.at_confidence(chosen.level)
+    requests = fitting.request_proposals(results, policy)
+    policy = replace(policy, hand_over=fitting.hand_over_leads(requests, chosen.first_proposals))
+    record = {"fingerprint": fingerprint, "policy": asdict(policy), "levels": [asdict(t) for t in chosen.table],
+              "hand_over": [asdict(p) for p in fitting.hand_over_curve(requests, chosen.first_proposals)]}
     write_atomic(path, json.dumps(record, indent=2).encode())
     return _calibration_record(record)
 
 
 def dialogue_policy() -> Policy:
-    return dialogue_calibration()[0]
+    return dialogue_calibration().policy
 
 
 @lru_cache(maxsize=1)

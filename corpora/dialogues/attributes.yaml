@@ -9,23 +9,19 @@
   scene: [apple, banana, orange, frisbee, book, cup]
   turns:
     - user: Give me the yellow fruit
-      expect: {proposes: banana, to: host}
-    - user: yes
       expect: {hands_over: banana, to: host}
 
 - name: colour-alone
   scene: [apple, banana, orange, frisbee, book, cup]
   turns:
     - user: Can I have the blue one?
-      expect: {proposes: book}
-    - user: yes
       expect: {hands_over: book}
 
 - name: colour-correction
   scene: [apple, banana, orange, frisbee, book, cup]
   turns:
     - user: Pass me the red one
-      expect: {proposes: apple}
+      expect: {hands_over: apple}
     - user: No, the blue one
       expect: {proposes: book}
     - user: yes
@@ -75,13 +71,13 @@
   scene: [apple, handbag, kite, bottle, sports ball, cake]
   turns:
     - user: Give me the big one
-      expect: {proposes: handbag}
+      expect: {hands_over: handbag}
 
 - name: tallest
   scene: [apple, handbag, kite, bottle, sports ball, cake]
   turns:
     - user: I want the tall thing
-      expect: {proposes: bottle}
+      expect: {hands_over: bottle}
 
 - name: a-synonym-learned-from-the-corpus
   scene: [apple, handbag, kite, bottle, sports ball, cake]

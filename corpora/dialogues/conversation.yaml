@@ -18,7 +18,7 @@
 - name: p1-hi-mid-question-keeps-the-question
   scene: [bottle, apple, book]
   turns:
-    - user: I want something to read
+    - user: I'm bored
       expect: {proposes: book}
     - user: oh hi there
       expect: {act: greeting, says: "the book"}
@@ -29,7 +29,7 @@
   scene: [bottle, apple, book]
   turns:
     - user: hi robot, could I have the apple please?
-      expect: {act: request, proposes: apple}
+      expect: {act: request, hands_over: apple}
 
 - name: p1-good-evening
   scene: [cup, book]
@@ -104,8 +104,6 @@
   users: [host, Furong]
   turns:
     - user: Furong needs the laptop
-      expect: {proposes: laptop, to: Furong}
-    - user: yes
       expect: {hands_over: laptop, to: Furong}
     - user: where has the laptop gone?
       expect: {act: ask_where, says: "gave the laptop to Furong"}
@@ -128,8 +126,6 @@
   scene: [bottle, apple, book]
   turns:
     - user: I'd love an apple
-      expect: {proposes: apple}
-    - user: yes
       expect: {hands_over: apple}
     - user: what have you given me so far?
       expect: {act: ask_history, says: "apple"}
@@ -172,8 +168,6 @@
   scene: [cup, book, apple]
   turns:
     - user: can I have the book?
-      expect: {proposes: book}
-    - user: yes
       expect: {hands_over: book}
     - user: sorry, I don't want it, put it back
       expect: {act: undo, action: undo, says: "on the table again"}
@@ -209,7 +203,6 @@
 
 - name: p1-cannot-open-the-door
   scene: [cup, banana, book]
-  known_failure: the act classifier is not sure enough over the tagged item words, and "open" is read as the open-gripper command
   turns:
     - user: please go and open the front door
       expect: {act: out_of_scope, action: answer}
@@ -217,7 +210,7 @@
 - name: p1-cannot-do-homework-keeps-the-question
   scene: [cup, banana, book]
   turns:
-    - user: I want something to read
+    - user: I'm bored
       expect: {proposes: book}
     - user: can you write my essay for me?
       expect: {act: out_of_scope, says: "the book"}
@@ -251,8 +244,6 @@
   users: [host, Furong]
   turns:
     - user: can I have the book
-      expect: {proposes: book}
-    - user: yes
       expect: {hands_over: book}
     - user: can Furong have the book?
       expect: {says: "gave it to you"}
@@ -311,8 +302,6 @@
     - user: yes
       expect: {hands_over: apple}
     - user: and the banana too
-      expect: {proposes: banana}
-    - user: yes
       expect: {hands_over: banana}
     - user: so what have we still got?
       expect: {act: ask_table, says: empty}
@@ -332,7 +321,7 @@
 - name: p3-proposal-then-thirsty
   scene: [book, bottle, laptop, apple]
   turns:
-    - user: I want to read something
+    - user: I'm bored
       expect: {proposes: book}
     - user: wait, I'm actually really thirsty
       expect: {proposes: bottle, says: "not the book"}
@@ -369,7 +358,7 @@
   scene: [book, cup, apple, umbrella]
   turns:
     - user: I want a book
-      expect: {proposes: book}
+      expect: {hands_over: book}
     - user: I'm so hungry now
       expect: {proposes: apple}
     - user: yes
@@ -420,7 +409,7 @@
   scene: [apple, orange, book, cup]
   turns:
     - user: a cup of tea and a quiet afternoon, please
-      expect: {proposes: cup}
+      expect: {hands_over: cup}
 
 # -- p5: objects that are not on the table, and misspellings -------------------------------------
 - name: p5-no-banana-here
@@ -464,19 +453,19 @@
   scene: [apple, orange, banana]
   turns:
     - user: I'd like the ornage
-      expect: {proposes: orange}
+      expect: {hands_over: orange}
 
 - name: p5-misspelt-umbrella
   scene: [umbrella, book, cup]
   turns:
     - user: can I have the umbrela please
-      expect: {proposes: umbrella}
+      expect: {hands_over: umbrella}
 
 - name: p5-misspelt-keyboard
   scene: [keyboard, laptop, mouse]
   turns:
     - user: pass me the keybaord
-      expect: {proposes: keyboard}
+      expect: {hands_over: keyboard}
 
 - name: p5-misspelt-and-not-here
   scene: [apple, book, cup]
@@ -506,8 +495,6 @@
   scene: [cup, book]
   turns:
     - user: I'd like a cup of coffee
-      expect: {proposes: cup}
-    - user: yes
       expect: {hands_over: cup}
     - user: cheers, lovely
       expect: {act: thanks}
@@ -519,19 +506,14 @@
   users: [host, Furong]
   turns:
     - user: I want the apple
-      expect: {proposes: apple}
-    - user: yes
       expect: {hands_over: apple}
     - user: and Furong wants the book
-      expect: {proposes: book, to: Furong}
-    - user: yes
       expect: {hands_over: book, to: Furong}
     - user: who has got what so far?
       expect: {act: ask_history, says: "the book to Furong"}
 
 - name: p1-cannot-drive
   scene: [cup, book]
-  known_failure: the act classifier reads it as a request (out_of_scope has the lowest cross-validated recall)
   turns:
     - user: could you drive me into town later?
       expect: {act: out_of_scope, says: "only hand over"}
@@ -559,8 +541,6 @@
   scene: [cup, book, apple]
   turns:
     - user: the apple please
-      expect: {proposes: apple}
-    - user: yes
       expect: {hands_over: apple}
     - user: hmm, take that away again
       expect: {act: undo, says: apple}
@@ -597,14 +577,12 @@
     - user: I could do with a drink
       expect: {action: propose}
     - user: actually I'd like the book instead
-      expect: {proposes: book}
+      expect: {hands_over: book}
 
 - name: p5-glass-is-not-the-bottle
   scene: [apple, book, bottle]
   turns:
     - user: can I have the apple
-      expect: {proposes: apple}
-    - user: yes
       expect: {hands_over: apple}
     - user: and now the apple for Furong
       expect: {says: "gave it to you"}
@@ -614,7 +592,7 @@
   users: [host, Furong]
   turns:
     - user: Furong needs the scisors
-      expect: {proposes: scissors, to: Furong}
+      expect: {hands_over: scissors, to: Furong}
 
 # -- p6: people: who "she" / "him" is, someone not at the table, a lost object --------------------
 - name: p6-grandson-in-the-garden
@@ -680,3 +658,63 @@
       expect: {proposes: teddy bear, to: host}
     - user: yes please
       expect: {hands_over: teddy bear, to: host}
+- name: p1-greeting-then-unsure-sentence
+  scene: [book, cup, clock]
+  turns:
+    - user: hey there! hope the day treats you well
+      expect: {act: greeting}
+
+- name: p1-chore-with-a-when
+  scene: [book, cup, banana]
+  turns:
+    - user: would you clean out the fridge for me on sunday?
+      expect: {act: out_of_scope}
+
+- name: p1-oh-no-put-it-back
+  scene: [remote, book, cup]
+  known_failure: the tagger finds item words in "wrong one ... back down", and the act classifier gives undo about 0.6, short of the 0.8 it needs over item words
+  turns:
+    - user: could I have the remote?
+      expect: {hands_over: remote}
+    - user: oh dear, wrong one, please set it back down
+      expect: {act: undo}
+
+- name: p2-fragment-passes-it-on
+  scene: [book, cup, apple]
+  users: [host, Furong]
+  turns:
+    - user: the book for me please
+      expect: {hands_over: book}
+    - user: maybe that to Furong instead?
+      expect: {hands_over: book, to: Furong}
+
+- name: p5-class-word-names-one-object
+  scene: [apple, book, clock]
+  turns:
+    - user: I would love a bit of fruit
+      expect: {proposes: apple}
+    - user: yes
+      expect: {hands_over: apple}
+
+- name: p5-no-screwdriver
+  scene: [cup, book, banana]
+  turns:
+    - user: hand me the screwdriver
+      expect: {says: "no screwdriver"}
+
+- name: p4-list-with-commas
+  scene: [banana, book, cup, clock]
+  turns:
+    - user: the banana, the clock and the cup please
+      expect: {action: propose_plan, says: clock}
+    - user: yes
+      expect: {action: hand_over}
+
+- name: p4-who-wants-what
+  scene: [bottle, book, clock, vase]
+  users: [host, Furong]
+  turns:
+    - user: I want to read something and Furong is really thirsty
+      expect: {action: propose_plan, says: bottle}
+    - user: yes
+      expect: {action: hand_over}

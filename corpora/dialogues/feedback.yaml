@@ -139,8 +139,6 @@
     - user: no
       expect: {action: give_up}
     - user: Then pass me the scissors
-      expect: {proposes: scissors}
-    - user: yes
       expect: {hands_over: scissors}
 
 - name: two-rounds-of-information
@@ -177,7 +175,7 @@
   scene: [sports ball, baseball glove, kite, book]
   turns:
     - user: Can I have the ball?
-      expect: {proposes: sports ball}
+      expect: {hands_over: sports ball}
     - user: no, something to catch the ball with
       expect: {proposes: baseball glove}
     - user: yes

@@ -4,40 +4,30 @@
   scene: [cup, bottle, wine glass, fork, spoon, book]
   turns:
     - user: Could you pass me a mug for my coffee?
-      expect: {proposes: cup, to: host}
-    - user: yes please
       expect: {hands_over: cup, to: host}
 
 - name: clear-red-wine
   scene: [cup, bottle, wine glass, fork, spoon, bowl, book, clock]
   turns:
     - user: I'd love a glass of red tonight
-      expect: {proposes: wine glass, to: host}
-    - user: yes
       expect: {hands_over: wine glass, to: host, says: wine glass}
 
 - name: clear-teddy
   scene: [book, clock, vase, scissors, teddy bear, toothbrush]
   turns:
     - user: Pass the teddy bear over here
-      expect: {proposes: teddy bear}
-    - user: yes, that's what I'm after
       expect: {hands_over: teddy bear}
 
 - name: clear-racket
   scene: [frisbee, sports ball, kite, baseball bat, baseball glove, skateboard, tennis racket]
   turns:
     - user: I'd like the tennis racket for my match
-      expect: {proposes: tennis racket}
-    - user: yes
       expect: {hands_over: tennis racket}
 
 - name: clear-phone
   scene: [laptop, mouse, remote, keyboard, cell phone, book]
   turns:
     - user: Where's my phone? Bring it over please
-      expect: {proposes: cell phone}
-    - user: yep
       expect: {hands_over: cell phone}
 
 - name: vague-channels

@@ -14,7 +14,7 @@
   scene: [apple, banana, cup, book]
   turns:
     - user: Bring me the cup
-      expect: {proposes: cup}
+      expect: {hands_over: cup}
     - user: forget it
       expect: {action: cancel}
 
@@ -36,15 +36,13 @@
     - user: Can I have the apple
       expect: {proposes: apple}
     - user: Actually, get me the umbrella instead
-      expect: {proposes: umbrella}
-    - user: yes
       expect: {hands_over: umbrella}
 
 - name: new-feeling-request-mid-dialogue
   scene: [apple, banana, bottle, book, umbrella]
   turns:
     - user: I'd like the book
-      expect: {proposes: book}
+      expect: {hands_over: book}
     - user: I'm thirsty now
       expect: {proposes: bottle}
     - user: yes
@@ -63,12 +61,12 @@
 - name: gibberish-keeps-the-question-open
   scene: [apple, banana, cup, book]
   turns:
-    - user: Give me the cup
-      expect: {proposes: cup}
+    - user: I'm bored
+      expect: {proposes: book}
     - user: qwxz plonk
-      expect: {action: not_understood, says: cup}
+      expect: {action: not_understood, says: book}
     - user: yes
-      expect: {hands_over: cup}
+      expect: {hands_over: book}
 
 - name: yes-with-nothing-pending
   scene: [apple, banana, cup, book]
@@ -88,8 +86,6 @@
   scene: [apple, banana, cup, book]
   turns:
     - user: I want the cup
-      expect: {proposes: cup}
-    - user: yes
       expect: {hands_over: cup}
     - user: yes
       expect: {action: nothing_pending}
@@ -124,8 +120,6 @@
   scene: [apple, cake, bottle, book]
   turns:
     - user: I don't want the cake, I want the apple
-      expect: {proposes: apple}
-    - user: yes
       expect: {hands_over: apple}
 
 - name: command-between-requests
@@ -134,7 +128,7 @@
     - user: go back to your home position
       expect: {action: arm, says: "home position"}
     - user: give me the cup
-      expect: {proposes: cup}
+      expect: {hands_over: cup}
 
 - name: mid-dialogue-never-mind-after-no
   scene: [cup, bottle, wine glass, book]

@@ -24,8 +24,6 @@
   speaker: Ana
   turns:
     - user: He has a job interview, bring him the tie
-      expect: {proposes: tie, to: host}
-    - user: yes
       expect: {hands_over: tie, to: host}
 
 - name: target-change-only
@@ -44,10 +42,8 @@
   users: [host, Furong]
   turns:
     - user: Could I have the book?
-      expect: {proposes: book, to: host}
+      expect: {hands_over: book, to: host}
     - user: no, that one goes to Furong
-      expect: {proposes: book, to: Furong}
-    - user: yes
       expect: {hands_over: book, to: Furong}
 
 - name: target-back-to-me
@@ -55,10 +51,8 @@
   users: [host, Furong]
   turns:
     - user: Bring Furong the bottle
-      expect: {proposes: bottle, to: Furong}
+      expect: {hands_over: bottle, to: Furong}
     - user: no, that's for me
-      expect: {proposes: bottle, to: host}
-    - user: yes
       expect: {hands_over: bottle, to: host}
 
 - name: furong-feels-cold-rain
@@ -96,8 +90,6 @@
   speaker: Furong
   turns:
     - user: Give the host a book to read
-      expect: {proposes: book, to: host}
-    - user: yes
       expect: {hands_over: book, to: host}
 
 - name: item-and-person-change-together
@@ -116,6 +108,4 @@
   users: [host, Furong, Ana]
   turns:
     - user: Ana wants the teddy bear
-      expect: {proposes: teddy bear, to: Ana}
-    - user: yes
       expect: {hands_over: teddy bear, to: Ana}

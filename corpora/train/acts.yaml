@@ -8,6 +8,30 @@
 # that open with a greeting or a thanks, or ask for a thing as a question.
 
 greeting:
+  - nice to be back, robot
+  - great to be home again
+  - hey hey, back again
+  - hello, glad to be here
+  - how are things going?
+  - how's life treating you?
+  - how goes it, robot?
+  - how's your morning going?
+  - how is everything going today?
+  - how's your week been?
+  - how are you keeping?
+  - you alright?
+  - alright there?
+  - hey, long time no see
+  - hi, what's new?
+  - hello, lovely day today
+  - how do you do?
+  - salutations, robot
+  - a very good evening to everyone
+  - morning all
+  - hey, how's things?
+  - hello! how's your day going?
+  - hi there! how are you getting on?
+  - evening, how are you doing?
   - hello robot
   - hi, good to see you
   - hey there
@@ -122,6 +146,30 @@ thanks:
   - oh thank you, it's just right
 
 goodbye:
+  - I'm going to sleep now
+  - right, I'm heading to work
+  - I'm done for the day, off I go
+  - time for bed, see you tomorrow
+  - I'm going to lie down for a bit, bye
+  - I'll leave you to it then
+  - I'm popping out to the shops now
+  - well, I'm going out for a while
+  - I'm turning in for the night
+  - that's me done, I'm heading home
+  - okay, I'm off to school
+  - sleep well, robot
+  - sweet dreams
+  - I'm logging off now
+  - night!
+  - nighty night
+  - off I go then
+  - I'm calling it a day
+  - ok, going to get some rest now. bye
+  - right then, I'm away. see you later
+  - I'm going to head off now
+  - time to go home, cheers
+  - I'll be off now. take care
+  - I'm leaving for the airport now, goodbye
   - bye then
   - bye robot
   - okay, goodbye for now
@@ -179,6 +227,9 @@ goodbye:
   - ok, bye for today
 
 capabilities:
+  - what's the best way to get things from you?
+  - how would I request stuff from you?
+  - in what way should I ask you for objects?
   - what are you capable of?
   - how can I use you?
   - what's this thing for?
@@ -432,6 +483,22 @@ ask_history:
   - what's been handed over?
 
 undo:
+  - oh no, that was wrong, put it back
+  - hmm, bad idea, take it back
+  - oops, wrong thing, put it back please
+  - actually no, return that one
+  - on second thought, return it
+  - no no, back on the table with it
+  - I picked the wrong one, take it back please
+  - that was the wrong one, put it back
+  - can you return the last thing to the table?
+  - send it back to the table
+  - please place it back on the table
+  - set it back down where it was
+  - my mistake, return it
+  - oh dear, I didn't want that, back it goes
+  - no wait, put it back where you found it
+  - ugh, wrong choice, please take it back
   - take that back please
   - can you undo that?
   - put that back
@@ -489,6 +556,10 @@ undo:
   - I'll give it back to you
 
 decline:
+  - no thanks, I'm fine for now
+  - oh, no need after all
+  - nah, forget I asked
+  - actually I'm fine, no thanks
   - no, I don't need anything right now
   - nothing for now
   - I'm okay, thanks
@@ -542,6 +613,31 @@ decline:
   - actually forget it, I'm okay
 
 out_of_scope:
+  - could you mop the bathroom floor tomorrow?
+  - please walk the dog for me while I'm out
+  - can you pick the kids up from school later?
+  - would you vacuum upstairs this afternoon?
+  - could you wallpaper the hallway next week?
+  - can you redecorate the living room for me?
+  - please scrub the oven for me
+  - could you clear out the gutters on saturday?
+  - would you polish my shoes tonight?
+  - please wash the curtains while I'm away
+  - can you dust the shelves in the lounge?
+  - could you put up some shelves in the garage?
+  - please plant some tulips in the garden
+  - can you unblock the sink for me?
+  - could you assemble the new wardrobe tomorrow?
+  - please hang the washing out while I'm at the gym
+  - can you do the ironing for me later?
+  - would you phone the plumber for me?
+  - could you shovel the snow off the driveway?
+  - please babysit for me on friday night
+  - can you drive the kids to football practice?
+  - please clean the whole house before the guests arrive
+  - would you sort out my tax return this week?
+  - can you fix the roof tiles after the storm?
+  - please tidy up the garden shed for me
   - can you fly?
   - please cook us lunch
   - drive me to the airport
@@ -690,3 +786,8 @@ request:
   - I'm heading out for a run, something to drink first
   - I'm good, but Furong is thirsty
   - I'm fine, just a little cold
+  - I'm going to bed soon, can I have something to read?
+  - before I head off, could you pass me the umbrella
+  - I'm off to work, I need my laptop
+  - I want to take it back to my room, can I have the book?
+  - no, the other thing on the table
