@@ -6,11 +6,11 @@ from dataclasses import replace
 import pytest
 
 from agent.dialogue.decision import Action, Facet
-from agent.dialogue.policy import MAX_CHOICE, HandOverLeads, Policy, Proposal, conformal_width, nonconformity
+from agent.dialogue.policy import MAX_CHOICE, Policy, Proposal, conformal_width, nonconformity
 from agent.dialogue.questions import information_gain, open_question
 from agent.evaluation.simulated_user import Episode, open_answer, run_episode
 from agent.learning.artefacts import dialogue_calibration, trained
-from agent.learning.fitting import HAND_OVER_KINDS, HAND_OVER_MARGIN, hand_over_curve, hand_over_leads
+from agent.learning.fitting import HAND_OVER_MARGIN, hand_over_curve, hand_over_lead
 from grounding.catalog import load_catalog
 from grounding.ranking import Ranking
 from nlu.understanding import RequestType
@@ -98,19 +98,21 @@ def test_the_simulated_user_answers_an_open_question_from_its_goal():
 # -- handing over without asking (issue 14 point 7) -----------------------------------------
 def _at_once(lead: float):
     learned = trained()
-    return replace(learned, policy=replace(learned.policy, hand_over=HandOverLeads(lead, lead, lead, lead)))
+    return replace(learned, policy=replace(learned.policy, hand_over_lead=lead))
 
 
 def test_a_confident_lone_candidate_is_handed_over_only_as_the_first_offer():
     ranking = _ranking(["a", "b", "c"], [4.0, 1.0, 0.5])
-    policy = Policy(choice_gap=0.1, hand_over=HandOverLeads(clear=2.5, vague=3.5))
+    policy = Policy(choice_gap=0.1, hand_over_lead=2.5)
     assert policy.move(ranking, may_hand_over=True, kind=RequestType.CLEAR).action is Action.HAND_OVER
     assert policy.move(ranking, kind=RequestType.CLEAR).action is Action.PROPOSE  # something was offered already
-    assert policy.move(ranking, may_hand_over=True, kind=RequestType.VAGUE).action is Action.PROPOSE  # its own lead
-    assert policy.move(ranking, may_hand_over=True, kind=RequestType.FEELING).action is Action.PROPOSE  # never
+    # only a clear request is handed over at once, however far its object leads
+    assert policy.move(ranking, may_hand_over=True, kind=RequestType.VAGUE).action is Action.PROPOSE
+    assert policy.move(ranking, may_hand_over=True, kind=RequestType.FEELING).action is Action.PROPOSE
+    assert policy.move(ranking, may_hand_over=True, kind=None).action is Action.PROPOSE
     assert not policy.confident(ranking, "b", RequestType.CLEAR)  # only the best object can lead
     # a set of two is asked about however far it leads the rest
-    wide = Policy(choice_gap=3.5, hand_over=HandOverLeads(clear=0.0))
+    wide = Policy(choice_gap=3.5, hand_over_lead=0.0)
     assert wide.move(ranking, may_hand_over=True, kind=RequestType.CLEAR).action is Action.ASK_CHOICE
 
 
@@ -119,9 +121,8 @@ def test_the_clear_hand_over_lead_is_its_lowest_with_nothing_wrong_on_dev_plus_a
     requests = [Proposal(0.5, False, clear), Proposal(1.0, True, clear), Proposal(3.0, True, clear),
                 Proposal(2.5, False, vague)]
     dialogues = [Proposal(1.5, False, clear), Proposal(2.0, True, clear)]
-    leads = hand_over_leads(requests, dialogues)
-    assert leads.clear == 1.5 + HAND_OVER_MARGIN
-    assert leads.vague == leads.feeling == math.inf  # only a clear request is handed over at once
+    assert hand_over_lead(requests, dialogues) == 1.5 + HAND_OVER_MARGIN  # the wrong vague one does not count
+    assert hand_over_lead([Proposal(2.5, False, vague)], []) == math.inf  # no clear proposal: never
     curve = {(p.kind, p.threshold): p for p in hand_over_curve(requests, dialogues)}
     assert (curve[clear, 0.0].wrong, curve[clear, 0.0].saved) == (2, 3)
     point = curve[clear, 1.5]
@@ -132,18 +133,14 @@ def test_the_clear_hand_over_lead_is_its_lowest_with_nothing_wrong_on_dev_plus_a
 
 def test_the_calibrated_leads_hand_nothing_over_wrongly_on_dev_and_save_turns():
     calibration = dialogue_calibration()
-    leads = calibration.policy.hand_over
-    assert math.isfinite(leads.clear)
-    saved = 0
-    assert leads.vague == leads.feeling == leads.untyped == math.inf
-    for kind in HAND_OVER_KINDS:
-        points = [p for p in calibration.hand_over if p.kind == kind]
-        above = [p for p in points if p.threshold >= leads.of(kind)]
-        assert all(p.wrong == 0 for p in above)
-        saved += above[0].saved if above else 0
-        below = [p for p in points if p.threshold < leads.of(kind) - HAND_OVER_MARGIN]
-        assert not below or below[-1].wrong > 0  # the margin sits on a measured edge
-    assert saved > 0
+    lead = calibration.policy.hand_over_lead
+    assert math.isfinite(lead)
+    points = [p for p in calibration.hand_over if p.kind is RequestType.CLEAR]
+    above = [p for p in points if p.threshold >= lead]
+    assert all(p.wrong == 0 for p in above)
+    assert above and above[0].saved > 0
+    below = [p for p in points if p.threshold < lead - HAND_OVER_MARGIN]
+    assert not below or below[-1].wrong > 0  # the margin sits on a measured edge
 
 
 def test_no_after_a_direct_hand_over_takes_it_back_and_goes_on():

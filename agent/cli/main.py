@@ -134,9 +134,8 @@ def _train(args) -> int:
                   f"{len(words.heads)} kind words")
     policy = dialogue_calibration(args.jobs, args.backend).policy
     console.print(f"candidate sets: conformal level {policy.confidence:g} (chosen on simulated dialogues), "
-                  f"width {policy.choice_gap:.3f}; handed over without asking from a lead of "
-                  f"{policy.hand_over.clear:.2f} (clear), {policy.hand_over.vague:.2f} (vague), "
-                  f"{policy.hand_over.feeling:.2f} (feeling), {policy.hand_over.untyped:.2f} (untyped)")
+                  f"width {policy.choice_gap:.3f}; a clear request handed over without asking from a lead of "
+                  f"{policy.hand_over_lead:.2f}")
     return 0
 
 

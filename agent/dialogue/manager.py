@@ -352,8 +352,6 @@ class DialogueManager:
             decided = self._propose_plan(request, plan)
             return replace(decided, decision=replace(decided.decision, dropped=abandoned.offered if abandoned else ()))
         by_name = named(u.item.words, self.table) - request.rejected
-        if len(by_name) == 1 and request.kind is None:  # a command that names the object ("pass the teddy bear")
-            request = replace(request, kind=RequestType.CLEAR)
         if not by_name and u.item.head and u.request_type is not RequestType.FEELING:
             by_name = set(spelling.kinds_of(u.item.head, self.table)) - request.rejected  # "some veg": the carrot
         # a request that names one object on the table ("I'd rather have the broccoli") proposes it
@@ -449,15 +447,13 @@ class DialogueManager:
         if move.action is Action.NOTHING_FITS:
             request = request.offering(move.items)
             return Decided(Decision(Action.NOTHING_FITS, move.items, request.target), request, ranking)
-        if move.action is Action.HAND_OVER:
-            return self._offer(request, move.items, ranking)
         if move.action is Action.ASK_OPEN:
             beliefs = dict(zip(ranking.items, ranking.probabilities))
             question = open_question(move.items, tuple(beliefs[i] for i in move.items), self.catalog)
             request = request.asking(question)
             return Decided(Decision(Action.ASK_OPEN, move.items, request.target, question=question),
                            request, ranking)
-        return self._offer(request, move.items, ranking)
+        return self._offer(request, move.items, ranking)  # a proposal, a choice, or a confident hand-over
 
     def _offer(self, request: RequestState, items: tuple[str, ...], ranking: Ranking) -> Decided:
         """Put the items forward; a request's first, confident object is handed over at once."""
@@ -593,6 +589,8 @@ def opening_request(u: Understanding, speaker: str, scene: tuple[str, ...],
     """The request an utterance opens: its words (none when they only point, "give me this"),
     less what it rules out ("not the fork"), for whom it names or the speaker."""
     pointing_only = pointed is not None and not u.item and u.kind is not Kind.COMMAND and u.deictic
+    rejected = frozenset() if pointing_only else ruled_out(u.negated, scene)
+    # the classifier types requests only; a command that names one object here is a clear one ("pass the teddy bear")
+    names_one = u.request_type is None and len(named(u.item.words, scene) - rejected) == 1
     return RequestState(queries=() if pointing_only else (query_of(u),), target=u.target or speaker,
-                        kind=u.request_type, rejected=frozenset() if pointing_only else ruled_out(u.negated, scene),
-                        pointed=pointed)
+                        kind=RequestType.CLEAR if names_one else u.request_type, rejected=rejected, pointed=pointed)

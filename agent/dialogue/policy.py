@@ -4,10 +4,10 @@ The candidate set is a split conformal prediction set (Ren et al. 2023, "Robots 
 help"): an object's nonconformity is how far it trails the best object, in standardised score
 units; on the dev requests, the nonconformity of the closest acceptable object is recorded, and
 its finite-sample quantile at the chosen level is the set's width. A set of one object is
-proposed, a small one offered as a choice, a larger one narrowed by an open question. A lone
-candidate that leads the runner-up by a margin calibrated for its request type on the dev requests
-and dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still
-say "no, not that").
+proposed, a small one offered as a choice, a larger one narrowed by an open question. A clear
+request's lone candidate that leads the runner-up by a margin calibrated on the dev requests and
+dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still say
+"no, not that"). A vague or feeling request never named what it wants, so it is always confirmed.
 """
 from __future__ import annotations
 
@@ -64,20 +64,6 @@ class Proposal:
 
 
 @dataclass(frozen=True)
-class HandOverLeads:
-    """Per request type (group-conditional: a feeling's lead means less than a clear request's),
-    the lead from which a request's first lone candidate is handed over without asking."""
-    clear: float = math.inf
-    vague: float = math.inf
-    feeling: float = math.inf
-    untyped: float = math.inf   # the classifier gave the request no type
-
-    def of(self, kind: RequestType | None) -> float:
-        return {RequestType.CLEAR: self.clear, RequestType.VAGUE: self.vague,
-                RequestType.FEELING: self.feeling, None: self.untyped}[kind]
-
-
-@dataclass(frozen=True)
 class Move:
     """What the policy makes of one ranking: the action and the objects it puts forward
     (for an open question, the candidates it narrows), best first."""
@@ -95,8 +81,8 @@ class Policy:
     max_offers: int = MAX_OFFERS
     confidence: float | None = None         # the level choice_gap is the conformal width at
     nonconformity: tuple[float, ...] = ()   # dev requests: how far the closest acceptable object trailed
-    # A request's first lone candidate that leads the runner-up by at least this is handed over at once.
-    hand_over: HandOverLeads = HandOverLeads()
+    # A clear request's first lone candidate that leads the runner-up by at least this is handed over at once.
+    hand_over_lead: float = math.inf
 
     def at_confidence(self, level: float) -> "Policy":
         """The policy whose candidate sets hold a wanted object with probability `level`."""
@@ -113,9 +99,9 @@ class Policy:
         return tuple(item for item, score in zip(ranking.items, ranking.scores) if self.within(ranking.salience - score))
 
     def confident(self, ranking: Ranking, item: str, kind: RequestType | None) -> bool:
-        """Whether `item` is clear enough to hand over without asking: it is the best object and
-        leads the runner-up by the margin calibrated for the request's type."""
-        return lead_of(ranking, item) >= self.hand_over.of(kind)
+        """Whether `item` is clear enough to hand over without asking: the request is a clear one,
+        and `item` is its best object, ahead of the runner-up by the calibrated margin."""
+        return kind is RequestType.CLEAR and lead_of(ranking, item) >= self.hand_over_lead
 
     def move(self, ranking: Ranking, may_choose: bool = True, may_ask: bool = True,
              pointed: bool = False, described: bool = True, may_hand_over: bool = False,
@@ -151,5 +137,4 @@ class Policy:
     @classmethod
     def of(cls, record: dict) -> "Policy":
         """A policy from its JSON record (lists back to tuples)."""
-        return cls(**{**record, "nonconformity": tuple(record.get("nonconformity", ())),
-                      "hand_over": HandOverLeads(**record.get("hand_over", {}))})
+        return cls(**{**record, "nonconformity": tuple(record.get("nonconformity", ()))})

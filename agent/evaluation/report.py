@@ -38,7 +38,7 @@ from agent.evaluation.simulated_user import run_episode
 from agent.evaluation.suites import load_suites, run_dialogues
 from grounding.catalog import load_catalog
 from grounding.store import CORPORA_DIR, check_writable, write_atomic
-from nlu.understanding import Act
+from nlu.understanding import Act, RequestType
 
 DEFAULT_CORPORA = (str(CORPORA_DIR / "dev" / "dev.jsonl"), str(CORPORA_DIR / "dev" / "unseen.jsonl"))
 DEFAULT_DIALOGUES = (str(CORPORA_DIR / "dialogues"), str(CORPORA_DIR / "held_out"))
@@ -364,16 +364,16 @@ def _kind_name(kind) -> str:
     return kind.value if kind is not None else "untyped"
 
 
-def plot_hand_over(curve: list, leads, out: Path) -> str:
+def plot_hand_over(curve: list, lead: float, out: Path) -> str:
     """Per request type, wrong hand-overs against turns saved as the lead threshold moves
-    (fitting.HandOverPoint rows), the chosen lead ringed."""
+    (fitting.HandOverPoint rows), the chosen lead of clear requests ringed."""
     plt = _plt()
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind in dict.fromkeys(p.kind for p in curve):
         points = [p for p in curve if p.kind == kind]
         line, = ax.plot([p.saved for p in points], [p.wrong for p in points], "o-", ms=3, label=_kind_name(kind))
-        chosen = [p for p in points if p.threshold >= leads.of(kind)]
-        if chosen:
+        chosen = [p for p in points if p.threshold >= lead]
+        if kind is RequestType.CLEAR and chosen:
             ax.plot([chosen[0].saved], [chosen[0].wrong], "o", ms=9, mfc="none", color=line.get_color())
     ax.set_xlabel("confirmations saved (dev requests + dev dialogues)")
     ax.set_ylabel("wrong hand-overs")
@@ -384,11 +384,10 @@ def plot_hand_over(curve: list, leads, out: Path) -> str:
 
 def hand_over_section(learning: "Learning", out: Path) -> Section:
     """Issue 14 point 7: the confident hand-over's thresholds, from their curves on dev."""
-    leads, curve = learning.learned.policy.hand_over, list(learning.hand_over)
+    lead, curve = learning.learned.policy.hand_over_lead, list(learning.hand_over)
     if not curve:
         return Section("Handing over without asking", "The calibration holds no hand-over curve.")
     kinds = list(dict.fromkeys(p.kind for p in curve))
-    chosen = ", ".join(f"{_kind_name(kind)} {leads.of(kind):.2f}" for kind in kinds)
     cell = {(p.kind, p.threshold): p for p in curve}
     return Section(
         "Handing over without asking",
@@ -399,9 +398,9 @@ def hand_over_section(learning: "Learning", out: Path) -> Section:
         "(corpora/episodes/dev.jsonl) that would be handed over wrongly, and the confirmations saved (each a "
         "turn of the person). The rule: only a clear request (it names the object, or a command names it) is "
         "handed over at once; its threshold is the lowest with no wrong hand-over on dev, plus a margin for leads not seen there "
-        f"(agent/learning/fitting.py); vague, feeling and untyped requests are always confirmed. Chosen: {chosen}. Each cell: wrong "
+        f"(agent/learning/fitting.py); vague, feeling and untyped requests are always confirmed. Chosen: {lead:.2f}. Each cell: wrong "
         "hand-overs / confirmations saved, on the dev requests + the dev dialogues.",
-        image=plot_hand_over(curve, leads, out),
+        image=plot_hand_over(curve, lead, out),
         table=(["lead threshold", *[_kind_name(kind) for kind in kinds]],
                [[f"{t:g}", *[f"{cell[kind, t].wrong_requests}+{cell[kind, t].wrong_dialogues} / "
                              f"{cell[kind, t].saved_requests}+{cell[kind, t].saved_dialogues}" for kind in kinds]]

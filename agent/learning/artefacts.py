@@ -242,7 +242,7 @@ def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> Calibration:
         chosen = fitting.calibrate_confidence(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
     policy = learned.policy.at_confidence(chosen.level)
     requests = fitting.request_proposals(results, policy)
-    policy = replace(policy, hand_over=fitting.hand_over_leads(requests, chosen.first_proposals))
+    policy = replace(policy, hand_over_lead=fitting.hand_over_lead(requests, chosen.first_proposals))
     record = {"fingerprint": fingerprint, "policy": asdict(policy), "levels": [asdict(t) for t in chosen.table],
               "hand_over": [asdict(p) for p in fitting.hand_over_curve(requests, chosen.first_proposals)]}
     write_atomic(path, json.dumps(record, indent=2).encode())

@@ -19,7 +19,7 @@ from sklearn.model_selection import GroupKFold
 
 from agent.dialogue.decision import Action
 from agent.dialogue.manager import Learned
-from agent.dialogue.policy import HandOverLeads, Policy, Proposal, lead_of
+from agent.dialogue.policy import Policy, Proposal, lead_of
 from agent.evaluation.requests import Analysis, CaseResult, score
 from agent.evaluation.simulated_user import run_episode, summarise
 from agent.evaluation.sweep import each, grounding_caches, sweep
@@ -117,10 +117,6 @@ def _episode_at(learned: Learned, case):
 HAND_OVER_THRESHOLDS = tuple(i / 4 for i in range(25))   # leads 0 to 6, standardised units
 HAND_OVER_MARGIN = 0.5   # above the largest lead of a wrong proposal on dev: held-out leads vary
 REQUEST_KINDS = (RequestType.CLEAR, RequestType.VAGUE, RequestType.FEELING, None)
-# Issue 14 point 7 hands over a clear request (it names the object or a synonym; the manager counts
-# a command that names it as one) without asking; a vague, feeling or untyped request did not name
-# what it wants, so it is always confirmed (their curves are still drawn).
-HAND_OVER_KINDS = (RequestType.CLEAR,)
 
 
 @dataclass(frozen=True)
@@ -171,15 +167,14 @@ def hand_over_curve(requests: list[Proposal], dialogues: list[Proposal]) -> list
             for kind in REQUEST_KINDS for t in HAND_OVER_THRESHOLDS]
 
 
-def hand_over_leads(requests: list[Proposal], dialogues: list[Proposal]) -> HandOverLeads:
-    """For each request type that may be handed over at once, the lead from which a first proposal
-    is: the lowest that would have handed nothing over wrongly on dev (so the one that saves the
-    most turns with none wrong), plus a margin; never, for other types or a type with no proposals."""
-    def lead(kind):
-        proposals = [p for p in requests + dialogues if p.kind == kind and kind in HAND_OVER_KINDS]
-        wrong = [p.lead for p in proposals if not p.right]
-        return max(wrong, default=0.0) + HAND_OVER_MARGIN if proposals else math.inf
-    return HandOverLeads(*(lead(kind) for kind in REQUEST_KINDS))
+def hand_over_lead(requests: list[Proposal], dialogues: list[Proposal]) -> float:
+    """The lead from which a clear request's first proposal is handed over at once (only clear
+    requests are, Policy.confident): the lowest that would have handed nothing over wrongly on dev
+    (so the one that saves the most turns with none wrong), plus a margin; never, with no clear
+    proposals. The other types' curves are still drawn, to show why they are always confirmed."""
+    proposals = [p for p in requests + dialogues if p.kind is RequestType.CLEAR]
+    wrong = [p.lead for p in proposals if not p.right]
+    return max(wrong, default=0.0) + HAND_OVER_MARGIN if proposals else math.inf
 
 
 def with_nonconformity(learned: Learned, scores: tuple[float, ...]) -> Learned:
