@@ -65,9 +65,17 @@ def _build(catalog: Catalog) -> ObjectIndex:
     )
 
 
+_LATEST: list[tuple[Catalog, ObjectIndex]] = []  # the latest catalog asked for, and its index
+
+
 def object_index(catalog: Catalog | None = None) -> ObjectIndex:
-    """The index of a catalog (default: the one in use), rebuilt when its content changes."""
-    return _index(catalog or load_catalog())
+    """The index of a catalog (default: the one in use), rebuilt when its content changes.
+    The latest catalog is recognised by identity: hashing one for the cache walks every item, and
+    a turn asks for the index several times."""
+    catalog = catalog or load_catalog()
+    if not _LATEST or _LATEST[0][0] is not catalog:
+        _LATEST[:] = [(catalog, _index(catalog))]
+    return _LATEST[0][1]
 
 
 @lru_cache(maxsize=4)

@@ -72,41 +72,61 @@ class Ranking:
                                                     for name, s in zip(self.items, self.scores)]))
 
 
-def _best_by_owner(similarities: np.ndarray, owner: np.ndarray, rows: np.ndarray) -> np.ndarray:
+def _best_by_owner(similarities: np.ndarray, starts: np.ndarray, rows: np.ndarray) -> np.ndarray:
     """For each text (row of similarities) and scene object, the best of that object's entries.
-    Entries are stored grouped by owner, in catalog order, so one reduceat does it."""
-    starts = np.searchsorted(owner, np.arange(owner.max() + 1))
+    Entries are stored grouped by owner, in catalog order (`starts`: where each owner's begin),
+    so one reduceat does it."""
     return np.maximum.reduceat(similarities, starts, axis=1)[:, rows]
 
 
-_GLOVE: dict[ObjectIndex, tuple[np.ndarray, np.ndarray]] = {}  # by index identity: one per catalog
+def _starts(owner: np.ndarray) -> np.ndarray:
+    return np.searchsorted(owner, np.arange(owner.max() + 1))
 
 
-def _glove_labels(index: ObjectIndex) -> tuple[np.ndarray, np.ndarray]:
-    """The GloVe vectors of every name and alias as one matrix, with their owners."""
-    if index not in _GLOVE:
+@dataclass(frozen=True)
+class _Layout:
+    """What evidence needs of an index besides its vectors, derived once per catalog, not per turn."""
+    positions: Mapping[str, int]   # each object's catalog row
+    label_starts: np.ndarray
+    knowledge_starts: np.ndarray
+    glove: np.ndarray              # the GloVe vectors of every name and alias, one matrix
+    glove_starts: np.ndarray
+
+
+_LAYOUTS: dict[ObjectIndex, _Layout] = {}  # by index identity: one per catalog
+
+
+def _layout(index: ObjectIndex) -> _Layout:
+    if index not in _LAYOUTS:
         vectors = [v for labels in index.glove_labels for v in labels]
         owners = [i for i, labels in enumerate(index.glove_labels) for _ in labels]
-        _GLOVE[index] = (np.array(vectors, dtype=np.float32), np.array(owners))
-    return _GLOVE[index]
+        _LAYOUTS[index] = _Layout({name: i for i, name in enumerate(index.names)},
+                                  _starts(index.label_owner), _starts(index.knowledge_owner),
+                                  np.array(vectors, dtype=np.float32), _starts(np.array(owners)))
+    return _LAYOUTS[index]
+
+
+def _rows(index: ObjectIndex, names: tuple[str, ...]) -> list[int]:
+    positions = _layout(index).positions
+    return [positions[name] for name in names]
 
 
 def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = None) -> np.ndarray:
     """The feature matrix: one row per scene object, one column per FEATURES entry."""
     index = index or object_index()
-    rows = np.array([index.position(name) for name in scene])
+    layout = _layout(index)
+    rows = np.array(_rows(index, scene))
     words = [w for w in dict.fromkeys(query.words) if w]
     texts = [query.sentence, query.phrase or query.sentence, *words]
     vectors = encode(texts)
     names = vectors @ index.name_vectors[rows].T
     descriptions = vectors @ index.description_vectors[rows].T
-    labels = _best_by_owner(vectors @ index.label_vectors.T, index.label_owner, rows)
-    knowledge = _best_by_owner(vectors @ index.knowledge_vectors.T, index.knowledge_owner, rows)
+    labels = _best_by_owner(vectors @ index.label_vectors.T, layout.label_starts, rows)
+    knowledge = _best_by_owner(vectors @ index.knowledge_vectors.T, layout.knowledge_starts, rows)
     word_rows = slice(2, None) if words else slice(1, 2)
     word_vectors = [v for v in (word_vector([w]) for w in words) if v is not None]
     if word_vectors:
-        matrix, owner = _glove_labels(index)
-        glove = _best_by_owner(np.array(word_vectors) @ matrix.T, owner, rows).max(axis=0)
+        glove = _best_by_owner(np.array(word_vectors) @ layout.glove.T, layout.glove_starts, rows).max(axis=0)
     else:
         glove = np.zeros(len(rows), dtype=np.float32)
     wanted = set(words)
@@ -140,8 +160,7 @@ def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
 def baseline_scores(sentence: str, scene: tuple[str, ...]) -> np.ndarray:
     """The whole-sentence MiniLM baseline: the sentence against "a <name>", nothing else."""
     index = object_index()
-    rows = [index.position(name) for name in scene]
-    return index.name_vectors[rows] @ encode([sentence])[0]
+    return index.name_vectors[_rows(index, scene)] @ encode([sentence])[0]
 
 
 def standardise(catalog_scores: np.ndarray) -> np.ndarray:
@@ -160,15 +179,14 @@ def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
     total = np.zeros(len(index.names))
     for query in queries:
         total += standardise(catalog_evidence(query) @ weights)
-    rows = [index.position(name) for name in candidates]
-    return _ranking(list(candidates), total[rows] / max(len(queries), 1))
+    return _ranking(list(candidates), total[_rows(index, candidates)] / max(len(queries), 1))
 
 
 def named(words: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
     """Scene objects one of the words names, by a word of their name or an alias."""
     index = object_index()
     wanted = set(words)
-    return frozenset(name for name in scene if index.is_named(index.position(name), wanted))
+    return frozenset(name for name, row in zip(scene, _rows(index, scene)) if index.is_named(row, wanted))
 
 
 def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:

@@ -89,7 +89,7 @@ def main() -> int:
         return 1
     try:
         build_bodies()
-    except (RuntimeError, OSError, KeyError) as exc:   # the primitives still work
+    except (RuntimeError, OSError, KeyError, ValueError) as exc:   # the primitives still work
         print(f"sim.assets: mesh bodies not built, the items keep their primitives: {exc}",
               file=sys.stderr)
     return 0

@@ -5,9 +5,12 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
-from sim.meshes import (REST_MARGIN, SOURCES, Y_UP, _hull_centroid, fit, fit_transform, obj_text,
-                        read_obj_parts, resting_turn)
+from sim.meshes import (LICENCE_FILES, METAWORLD, REST_MARGIN, SOURCES, Y_UP, _hull_centroid, fit,
+                        fit_transform, meshes_dir, obj_text, read_obj_parts, read_source,
+                        resting_turn, source_for)
+from sim.mjcf import STL_TRIANGLE, assemble, read_stl
 
 
 def _box(low, high) -> tuple[np.ndarray, np.ndarray]:
@@ -99,3 +102,55 @@ def test_every_source_is_one_catalog_item_with_a_licence():
     names = load_catalog().names
     assert all(s.item in names and s.licence for s in SOURCES)
     assert len({s.item for s in SOURCES}) == len(SOURCES)
+
+
+def _stl(vertices: np.ndarray, faces: np.ndarray) -> bytes:
+    """A binary STL file of the triangles."""
+    triangles = np.zeros(len(faces), STL_TRIANGLE)
+    triangles["corners"] = vertices[faces]
+    return b"\0" * 80 + np.uint32(len(faces)).tobytes() + triangles.tobytes()
+
+
+def test_a_binary_stl_file_is_read_with_its_corners_shared():
+    v, f = _box((0, 0, 0), (2, 1, 0.5))
+    vertices, faces = read_stl(_stl(v, f))
+    assert len(vertices) == 8 and len(faces) == 12
+    assert np.allclose(vertices[faces], v[f])
+    with pytest.raises(ValueError):
+        read_stl(b"solid box\nfacet normal 0 0 1\n")
+
+
+ASSETS = b"""<mujocoinclude><compiler angle="radian"/><asset>
+<mesh file="../parts/slab.stl" name="base"/><mesh file="../parts/slab.stl" name="lid" scale="1 1 0.5"/>
+</asset></mujocoinclude>"""
+BODIES = b"""<mujocoinclude><body><geom mesh="base" pos="0 0 0.1"/><geom type="box" size="1 1 1"/>
+<body pos="0 1 0.25"><joint type="hinge" axis="1 0 0"/><geom mesh="lid" euler="1.5707963 0 0" pos="0 0 1"/>
+</body></body></mujocoinclude>"""
+
+
+def test_an_mjcf_assembly_shuts_its_hinged_lid_onto_the_base():
+    """A 2 x 2 x 0.2 slab as base, and as a lid standing up from a hinge on the base's back edge
+    (half as thick): turned 90 degrees about the hinge, the lid lies on the base."""
+    slab = _stl(*_box((-1, -1, -0.1), (1, 1, 0.1)))
+    files = {"model/parts/slab.stl": slab}
+    parts = assemble(BODIES, ASSETS, "model/objects", lambda path: files[path], 0.0)
+    assert len(parts) == 2                                   # the box geom is no mesh
+    (base, _), (lid, _) = parts
+    assert np.allclose(base.min(axis=0), [-1, -1, 0]) and np.allclose(base.max(axis=0), [1, 1, 0.2])
+    assert np.allclose(lid.min(axis=0), [-1, 0.95, 0.25]) and np.allclose(lid.max(axis=0), [1, 1.05, 2.25])
+    shut = assemble(BODIES, ASSETS, "model/objects", lambda path: files[path], math.pi / 2)[1][0]
+    assert np.allclose(shut.min(axis=0), [-1, -1, 0.2]) and np.allclose(shut.max(axis=0), [1, 1, 0.3])
+
+
+METAWORLD_ROOT = meshes_dir() / "packages" / "metaworld"
+
+
+@pytest.mark.skipif(not (METAWORLD_ROOT / source_for("laptop").path).is_file(),
+                    reason="metaworld's laptop not fetched (run `make setup`)")
+def test_metaworlds_laptop_is_assembled_closed():
+    """The five parts with the lid shut: 40 x 31 x 5.1 cm (open, the lid stands 30 cm up)."""
+    vertices, faces = read_source(source_for("laptop"), METAWORLD_ROOT)
+    assert faces.max() < len(vertices)
+    assert np.allclose(np.ptp(vertices, axis=0), [0.4, 0.308, 0.051], atol=0.002)
+    licence = (METAWORLD_ROOT / LICENCE_FILES[METAWORLD]).read_text()
+    assert licence.startswith("MIT License")
