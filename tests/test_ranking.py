@@ -1,6 +1,10 @@
 """Ranking and feedback re-ranking (li2021 Eq. 3-4, argmax)."""
+from dataclasses import replace
+
 import numpy as np
 
+from grounding.catalog import load_catalog
+from grounding.object_index import object_index
 from grounding.ranking import FEATURES, Query, baseline_scores, evidence, rank, ruled_out
 
 SCENE = ("apple", "orange", "banana", "bottle", "book")
@@ -51,3 +55,11 @@ def test_the_baseline_is_the_sentence_against_the_name():
 def test_ranker_beats_the_baseline_on_a_vague_request(ranker_model):
     query = q("I'm going to feed my monkey", "feed", "monkey", phrase="feed my monkey")
     assert rank([query], SCENE, ranker_model.weights).best == "banana"
+
+
+def test_the_index_follows_the_catalog_asked_for():
+    full = load_catalog()
+    small = replace(full, items=full.items[:3])
+    assert object_index(small).names == small.names
+    assert object_index(full).names == full.names  # the latest one remembered is not handed back
+    assert object_index(small).names == small.names
