@@ -9,7 +9,7 @@ import numpy as np
 from sklearn.pipeline import Pipeline
 from sklearn_crfsuite import CRF
 from spacy.lang.en.stop_words import STOP_WORDS
-from spacy.tokens import Doc, Token
+from spacy.tokens import Doc, Span, Token
 
 from grounding.attributes import WordModel
 from grounding.targets import OTHER_PERSON_WORDS, resolve_person
@@ -19,10 +19,11 @@ from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.references import antecedent, noun_form, recipient, references
-from nlu.rules import ITEM, TARGET, negated_tokens
+from nlu.rules import ITEM, TARGET, label, negated_tokens
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
 MAX_ITEM_WORDS = 3
+PART_FILLERS = frozenset({"and", "then", "also"})  # what opens a part after its comma or "and"
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
 MIN_KNOWN_WORDS = 0.5  # without a stop word, the share of words seen in training (or names)
 CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
@@ -129,12 +130,16 @@ def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
     return classifier.coef_[:, columns] @ np.array([value for _, value in known]) + classifier.intercept_
 
 
-def _target(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> str | None:
-    """The delivery person: a named or third person wins over "I" ("I want Furong to have it");
-    "she" / "him" is whom the sentence mentioned before it."""
+def _people(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> tuple[str, ...]:
+    """Everyone the words name as a recipient, in order; "she" / "him" is whom the sentence
+    mentioned before it."""
     people = [antecedent(doc[i], users, speaker) if doc[i].lower_ in OTHER_PERSON_WORDS
               else resolve_person(doc[i].text, users, speaker) for i, tag in enumerate(tags) if tag == TARGET]
-    people = [p for p in people if p is not None]
+    return tuple(p for p in people if p is not None)
+
+
+def _target(people: tuple[str, ...], speaker: str) -> str | None:
+    """The delivery person: a named or third person wins over "I" ("I want Furong to have it")."""
     others = [p for p in people if p != speaker]
     return others[-1] if others else (people[0] if people else None)
 
@@ -153,12 +158,50 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     if not any(ch.isalpha() for ch in text):
         return _unknown(text, "there are no words in that")
     doc = parse(text)
-    said = references(doc, users)
-    u = _understood(doc, text, users, speaker)
-    u = replace(u, reference=said, deictic=any(t.lower_ in DEMONSTRATIVES for t in doc),
-                negative=any(t.lower_ in NEGATORS for t in doc),
-                act=act_of(doc, acts, bool(u.item)) if acts is not None else Act.REQUEST, clause=_is_clause(doc))
+    u = _read(doc, text, users, speaker)
+    u = replace(u, act=act_of(doc, acts, bool(u.item)) if acts is not None else Act.REQUEST,
+                parts=_parts(doc, users, speaker))
     return _described(u, users, speaker, words)
+
+
+def _read(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Understanding:
+    """What one parse says, before the dialogue act and the describing words."""
+    u = _understood(doc, text, users, speaker)
+    return replace(u, reference=references(doc, users), deictic=any(t.lower_ in DEMONSTRATIVES for t in doc),
+                   negative=any(t.lower_ in NEGATORS for t in doc), clause=_is_clause(doc))
+
+
+def _parts(doc: Doc, users: tuple[str, ...], speaker: str) -> tuple[Understanding, ...]:
+    """The requests of a sentence that coordinates things or clauses ("the apple for me and the
+    book for Furong", "I'm thirsty and Furong wants something to read"): the spans between its
+    commas and "and"s, each read from the one parse (no parse again)."""
+    deps = [t.dep_ for t in doc]
+    subjects = deps.count("nsubj") + deps.count("nsubjpass")
+    if deps.count("ROOT") < 2 and subjects < 2 and "conj" not in deps and "appos" not in deps:
+        return ()
+    spans, start = [], 0
+    for token in doc:
+        if token.text == "," or token.lower_ == "and":
+            spans.append(doc[start:token.i])
+            start = token.i + 1
+        elif token.i == start and token.lower_ in PART_FILLERS:
+            start += 1  # ", and then also the cup"
+    spans = [span for span in spans + [doc[start:]] if any(t.is_alpha for t in span)]
+    if len(spans) < 2:
+        return ()
+    return tuple(_described(_read(_alone(span), span.text, users, speaker), users, speaker, None)
+                 for span in spans)
+
+
+def _alone(span: Span) -> Doc:
+    """The span as a sentence of its own: what hung on a word outside it is its root, as when
+    parsed alone ("the spoon" of "the fork and the spoon" is no conjunct)."""
+    doc = span.as_doc()
+    for token in span:
+        if not span.start <= token.head.i < span.end:
+            alone = doc[token.i - span.start]
+            alone.head, alone.dep_ = alone, "ROOT"
+    return doc
 
 
 def _is_clause(doc: Doc) -> bool:
@@ -202,7 +245,12 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
     best = probabilities.argmax()
     intent, confidence = model.intent.classes_[best], float(probabilities[best])
     item = _item_words(doc, tags, item_probability)
-    target = _target(doc, tags, users, speaker)
+    if not item and intent == "request":  # the tagger missed what is wanted: the rules it learned from may not
+        rules = label(doc, user_set).labels
+        tags = [ITEM if rule == ITEM and tag != TARGET else tag for tag, rule in zip(tags, rules)]
+        item = _item_words(doc, tags, item_probability)
+    people = _people(doc, tags, users, speaker)
+    target = _target(people, speaker)
     # a fragment naming a thing ("the cup") or a person ("those to Furong instead?") is a request
     if confidence < MIN_INTENT_CONFIDENCE:
         if not item and target is None:
@@ -228,4 +276,41 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
         scores = _class_scores(model.request_type, nlu_model.type_features(doc, tags, model.object_words))
         request_type = RequestType(model.request_type.classes_[scores.argmax()])
     return Understanding(text=text, kind=kind, request_type=request_type, item=item, target=target,
-                         negated=negated_words, command=command, confidence=confidence)
+                         negated=negated_words, command=command, confidence=confidence,
+                         asked=_asked(doc, negated, user_set), mentioned=_mentioned(doc, negated, user_set),
+                         people=people)
+
+
+def _nouns(doc: Doc, negated: set[int], users: frozenset[str]) -> list[Token]:
+    """The nouns that may name a thing: not a compound's modifier, a placeholder or a person."""
+    return [t for t in doc if t.pos_ == "NOUN" and t.is_alpha and t.i not in negated and t.dep_ != "compound"
+            and t.lower_ not in PLACEHOLDERS and t.lower_ not in users]
+
+
+def _asked(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:
+    """The nouns the words ask for: each under a verb of wanting, having or passing ("bring me a
+    blanket", "do you have a tablet?", "could do with a sugar fix"), or under no verb at all ("a
+    fork please"); not a noun a content verb governs ("watch a film", "on this sofa" I'm freezing
+    on) or one of the speaker's own ("finish my slides")."""
+    return tuple(noun_form(t) for t in _nouns(doc, negated, users) if _asking(_verb_above(t))
+                 and not any(c.dep_ == "poss" and c.pos_ == "PRON" for c in t.children))
+
+
+def _mentioned(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:
+    """The nouns a content verb governs: what the words tell of a thing, not ask for ("I've lost
+    the remote", "dying for a cup of tea")."""
+    return tuple(noun_form(t) for t in _nouns(doc, negated, users)
+                 if (verb := _verb_above(t)) is not None and not _asking(verb)
+                 and t.dep_ in {"dobj", "pobj"} and verb in {t.head, t.head.head} and verb.pos_ == "VERB")
+
+
+def _verb_above(token: Token) -> Token | None:
+    while token.head.i != token.i:
+        token = token.head
+        if token.pos_ in {"VERB", "AUX"}:
+            return token
+    return None
+
+
+def _asking(verb: Token | None) -> bool:
+    return verb is None or verb.lemma_.lower() in LIGHT_VERBS

@@ -87,3 +87,11 @@ class Understanding:
     negative: bool = False         # it has a negator ("no", "not that one")
     act: Act = Act.REQUEST
     clause: bool = False           # a sentence with a subject, not a fragment ("something sour")
+    # the nouns the words ask for: objects of a verb of wanting, having or passing, or of no verb
+    # ("bring me a blanket, I'm freezing": the blanket; not "my slides", "a film" to watch)
+    asked: tuple[str, ...] = ()
+    mentioned: tuple[str, ...] = ()  # nouns a content verb governs ("I've lost the remote")
+    people: tuple[str, ...] = ()   # everyone named as a recipient, in order (`target` is the one chosen)
+    # a sentence of several requests, cut at its commas and "and"s when its parse coordinates two
+    # things or two clauses ("the apple for me and the book for Furong"), each part read alone
+    parts: tuple["Understanding", ...] = ()

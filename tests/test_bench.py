@@ -6,8 +6,9 @@ from agent.cli.bench import render_text, warm_turns
 def test_warm_turns_report_cpu_time_beside_wall():
     turns = warm_turns(1, n=30)
     assert turns["sentences"] == 30
-    # one thread's CPU time cannot exceed the wall time it was measured over
-    assert 0 < turns["cpu_p50_ms"] <= turns["p50_ms"] and 0 < turns["cpu_p95_ms"]
+    # one thread's CPU time cannot exceed the wall time it was measured over, but the kernel
+    # accounts it in ticks: a median may come out a fraction of a millisecond above the wall's
+    assert 0 < turns["cpu_p50_ms"] <= turns["p50_ms"] + 1.0 and 0 < turns["cpu_p95_ms"]
 
 
 def test_the_report_names_both_figures():

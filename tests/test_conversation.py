@@ -73,7 +73,7 @@ def test_an_utterance_with_a_request_sentence_is_a_request():
 
 
 def test_a_sentence_the_classifier_is_unsure_of_leaves_the_act_to_the_other():
-    model, doc = act_model(), parse("Good morning! Nice to see you, what can you do?")
+    model, doc = act_model(), parse("Good morning! Well, what now?")
     floor = acts.MIN_ACT_CONFIDENCE_OVER_ITEM  # as when the tagger found item words
     first, second = (acts._act(s.as_doc(), model, floor) for s in doc.sents)
     assert first is Act.GREETING and second is None  # unsure, so no request either
@@ -361,3 +361,73 @@ def test_the_report_counts_turns_by_act_and_passes_per_point(tmp_path):
     assert [s.title for s in sections] == ["Turns by dialogue act", "Conversation suites: pass rate per point"]
     assert (tmp_path / sections[0].image).stat().st_size > 1000
     assert ["greeting", "2", "answer 2"] in sections[0].table[1]
+
+
+# -- issue 14 on new wordings: what the parse says is asked for, plans from one parse, passing on --
+def test_the_nouns_asked_for_come_from_the_parse():
+    blanket = understand("bring me a blanket, I'm freezing on this sofa", ("host", "Furong"), "host")
+    assert blanket.asked == ("blanket",) and "sofa" in blanket.mentioned
+    slides = understand("I have to finish my slides for tomorrow", ("host", "Furong"), "host")
+    assert "slide" not in slides.asked and "slides" not in slides.asked  # the speaker's own: a use
+    film = understand("do you have a tablet? I want to watch a film", ("host", "Furong"), "host")
+    assert "tablet" in film.asked and "film" not in film.asked
+
+
+def test_a_thing_asked_for_beside_other_words_is_said_to_be_missing():
+    blanket = _manager(("book", "vase", "clock")).turn("please bring me a blanket, I'm shivering on the couch")
+    assert blanket.decision.missing is not None and "no blanket on the table" in blanket.reply
+    tablet = _manager(("laptop", "vase", "apple")).turn("have you got a tablet? I'd like to watch a movie")
+    assert tablet.decision.missing.words == "tablet" and "clock" not in tablet.reply  # "watch" is what it is for
+
+
+def test_an_idiom_or_a_use_is_no_missing_thing():
+    assert spelling.names_no_thing("fix") and not spelling.names_no_thing("blanket")
+    assert _manager(("donut", "book", "cup")).turn("I really need a sugar fix").decision.missing is None
+    assert _manager(("laptop", "book", "clock")).turn("I must finish my slides tonight").decision.missing is None
+
+
+def test_a_missing_thing_offers_what_is_of_its_kind():
+    assert spelling.nearest_kind("fork", ("spoon", "bowl")) == "spoon"
+    assert spelling.nearest_kind("fork", ()) is None
+    turn = _manager(("spoon", "bowl", "book")).turn("give me a fork so I can have my supper")
+    assert turn.decision.missing.words == "fork" and turn.decision.items == ("spoon",)
+
+
+def test_the_parts_of_a_plan_come_from_the_one_parse():
+    u = understand("can I get the cup and the bowl", ("host", "Furong"), "host")
+    assert [p.item.words for p in u.parts] == [("cup",), ("bowl",)]
+    assert u.parts[1].kind is Kind.REQUEST  # "the bowl" read as if said alone, no dangling conjunct
+    assert understand("bring me a blanket, I'm freezing", ("host", "Furong"), "host").parts == ()
+
+
+def test_two_things_in_one_command_are_a_plan():
+    turn = _manager(("tennis racket", "sports ball", "cup", "book")).turn("I'll take the ball and the racket")
+    assert turn.decision.action is Action.PROPOSE_PLAN
+    assert [d.item for d in turn.decision.plan] == ["sports ball", "tennis racket"]
+
+
+def test_a_negated_part_of_a_plan_is_the_one_replaced():
+    manager = _manager(("spoon", "fork", "bowl", "cup"))
+    assert manager.turn("the cup and the fork please").decision.action is Action.PROPOSE_PLAN
+    corrected = manager.turn("not the fork, the spoon")
+    assert [(d.item, d.to) for d in corrected.decision.plan] == [("cup", "host"), ("spoon", "host")]
+
+
+def test_an_object_someone_has_passes_on_from_them():
+    manager = _manager(("book", "cup", "apple"))
+    manager.turn("Furong wants the book")
+    if manager.session.world.holder("book") is None:
+        manager.turn("yes")
+    assert manager.session.world.holder("book") == "Furong"
+    passed = manager.turn("Furong is done with the book, could I have it?")
+    assert passed.decision.action is Action.HAND_OVER and passed.decision.passed_from == "Furong"
+    assert passed.decision.target == "host" and manager.session.world.holder("book") == "host"
+    again = manager.turn("she needs it more than I do, give it to her")
+    assert again.decision.action is Action.HAND_OVER and manager.session.world.holder("book") == "Furong"
+
+
+def test_an_object_told_of_is_asked_about_not_handed_over():
+    u = understand("I've mislaid the remote again", ("host", "Furong"), "host")
+    assert "remote" in u.mentioned and "remote" not in u.asked
+    turn = _manager(("remote", "cup", "book")).turn("I've mislaid the remote again")
+    assert turn.decision.action is Action.PROPOSE and turn.decision.items == ("remote",)

@@ -1,9 +1,9 @@
 """The dialogue manager: one turn = understand -> rank -> decide -> act, over one Session."""
 from __future__ import annotations
 
-import re
 import time
 from dataclasses import dataclass, field, replace
+from itertools import accumulate
 from typing import Callable
 
 from spacy.lang.en.stop_words import STOP_WORDS
@@ -33,8 +33,6 @@ from nlu.understanding import Act
 from sim.program import Op
 
 TARGET_ONLY_KINDS = {Kind.REQUEST, Kind.NO_INFO, Kind.COMMAND}
-# "X for me and Y for Furong", "the apple, the cup and the book"
-PARTS = re.compile(r"\s*,\s*(?:and )?(?:then )?(?:also )?|\s*\band (?:then )?(?:also )?", re.IGNORECASE)
 WORLD_ACTS = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
               Act.OUT_OF_SCOPE}  # answered from the world as it is, the open question kept
 ABOUT_NOTHING = {Act.GREETING, Act.THANKS, Act.GOODBYE, Act.CAPABILITIES, Act.ASK_TABLE, Act.ASK_PEOPLE,
@@ -165,6 +163,9 @@ class DialogueManager:
         passed = self._passed_on(u, request)
         if passed is not None:
             return passed
+        if u.kind is Kind.COMMAND and u.parts and len(named(u.item.words, self.table)) > 1 and not (
+                request and request.offered):
+            return self._start(u)  # "I'll take the racket and the ball": one hand grasps one, a plan hands both
         context = self._command_context(request, spot)
         if commands.is_command(u, context):
             return Decided(commands.decide(u, context), request)
@@ -278,7 +279,10 @@ class DialogueManager:
                 or u.target is None or u.target == last.to or u.kind is Kind.COMMAND and u.command
                 not in {None, commands.Command.GIVE}):
             return None
-        if u.item:  # "can I have the orange?" asks for it: it is not on the table
+        # "can I have the orange?" asks for it; "Furong wants something to read" for something new;
+        # "Furong needs it more than me" means the one handed over
+        refers_back = u.deictic or "it" in (w.strip(",.!?").lower() for w in u.text.split())
+        if u.asked or named(u.item.words, self.catalog.names) or u.item and not refers_back:
             return None
         return Decided(Decision(Action.HAND_OVER, (last.item,), u.target, passed_from=last.to), request)
 
@@ -287,15 +291,15 @@ class DialogueManager:
         read": each part that names one object on the table, or says who wants something in a
         sentence the policy would answer with one object, is a hand-over, for whom it names or
         for whom the part before it named."""
-        texts = [text for text in PARTS.split(u.text) if text.strip()]
-        if not u.item or len(texts) < 2:
+        if not u.item or not u.parts:
             return ()
-        session = self.session
-        plan, to = [], session.speaker
-        for text in texts:
-            part = spelling.corrected(understand(text, session.users, session.speaker, None, None),
-                                      self.vocabulary)
-            to = part.target or to
+        parts = [spelling.corrected(part, self.vocabulary) for part in u.parts]
+        recipients = list(accumulate((p.target for p in parts), lambda to, target: target or to,
+                                     initial=self.session.speaker))[1:]
+        if sum(bool(named(p.item.words, self.table)) for p in parts) < 2 and len(set(recipients)) < 2:
+            return ()  # no two objects named, for one person: nothing says it is two requests
+        plan = []
+        for part, to in zip(parts, recipients):
             item = self._part_item(part, to, frozenset(d.item for d in plan), u.request_type)
             if item is not None:
                 plan.append(Delivery(item, to))
@@ -330,9 +334,16 @@ class DialogueManager:
         items = named(u.item.words, self.table)
         if u.kind not in {Kind.NO_INFO, Kind.REQUEST} or len(items) != 1:
             return None
-        item, to = next(iter(items)), u.target or self.session.speaker
-        plan = tuple(Delivery(item, d.to) if d.to == to else d for d in request.plan
-                     if d.item != item or d.to == to)
+        item, out = next(iter(items)), ruled_out(u.negated, request.offered)  # "not the spoon, the fork"
+        to = u.target or next((d.to for d in request.plan if d.item in out), self.session.speaker)
+        out = out or {d.item for d in request.plan if d.to == to}
+        if len(out) > 1:  # "no, the fork for me" when the bowl and the spoon are: the one of its kind
+            out = {spelling.nearest_kind(item, tuple(sorted(out)))} - {None} or out
+        if len(out) != 1:
+            return None
+        replaced = next(iter(out))
+        plan = tuple(Delivery(item, d.to) if d.item == replaced else d for d in request.plan
+                     if d.item != item or d.item == replaced)
         if plan == request.plan:
             return None
         return self._propose_plan(request, plan)
@@ -345,6 +356,9 @@ class DialogueManager:
     def _start(self, u: Understanding, abandoned: RequestState | None = None,
                pointed: Evidence | None = None) -> Decided:
         request = opening_request(u, self.session.speaker, self.table, pointed)
+        handed_on = self._handed_on(u) if abandoned is None else None
+        if handed_on is not None:
+            return handed_on
         plan = self._plan(u)
         if plan:
             if abandoned is not None:
@@ -362,7 +376,16 @@ class DialogueManager:
             decided = replace(decided, decision=replace(decided.decision, dropped=abandoned.offered))
         missing = self._missing(u)
         if missing is None:
+            if decided.decision.direct and named(u.mentioned, decided.decision.items) - named(
+                    u.asked, decided.decision.items):  # told of, not asked for ("I've lost the remote"): asked first
+                return replace(decided, decision=replace(decided.decision, action=Action.PROPOSE, direct=False),
+                               closed_rr=None)
             return decided
+        kin = (spelling.nearest_kind(missing.words, decided.decision.items)
+               if decided.decision.action is Action.ASK_CHOICE and missing.holder is None else None)
+        if kin is not None:  # no fork, but a spoon and a bowl: the spoon is the fork's kind
+            offered = self._offer(request, (kin,), decided.ranking)
+            decided = replace(offered, decision=replace(offered.decision, dropped=decided.decision.dropped))
         if decided.decision.action in {Action.NOTHING_FITS, Action.GIVE_UP} and not self._says_use(u, missing):
             # nothing else does its job: say so, and leave the request closed
             return Decided(Decision(Action.NOT_HERE, target=decided.decision.target, missing=missing,
@@ -372,6 +395,17 @@ class DialogueManager:
                                                      missing=missing), closed_rr=None)
         return replace(decided, decision=replace(decided.decision, missing=missing))
 
+    def _handed_on(self, u: Understanding) -> Decided | None:
+        """"Furong has finished with the book, can I have it now?": an object the words name that
+        someone they name has goes on from them to the other person they name."""
+        world = self.session.world
+        for item in named(u.item.words + u.asked, world.scene):
+            holder = world.holder(item)
+            others = [p for p in u.people if p != holder]
+            if holder in u.people and others and item not in world.table:
+                return Decided(Decision(Action.HAND_OVER, (item,), others[-1], passed_from=holder), None)
+        return None
+
     def _missing(self, u: Understanding) -> Missing | None:
         """The object the words name when it is not on the table: a catalog object (maybe handed
         over) or, for a request by name, a thing the catalog does not have ("a knife")."""
@@ -379,7 +413,8 @@ class DialogueManager:
         said = tuple(w.strip(",.!?'").lower() for w in u.text.split())  # "scissors", whose lemma is "scissor"
         if not words or named(words + said, world.table) or u.request_type is RequestType.FEELING:
             return None  # a feeling names things in passing ("so many books to carry")
-        hits = named(words, self.catalog.names)
+        # the things the words name, not what they do ("watch a film" names no watch)
+        hits = named(tuple(w for w in words if w != u.item.verb) + u.asked, self.catalog.names)
         elsewhere = [name for name in self.catalog.names if name in hits]
         if elsewhere:
             name = elsewhere[0]
@@ -388,12 +423,14 @@ class DialogueManager:
         head = u.item.head
         asks_for_something = any(w.strip(",.!?").lower() in PLACEHOLDERS for w in u.text.split())
         unheard = (u.item.verb is None and head not in self.vocabulary.known and not asks_for_something
-                   and not spelling.kinds_of(head, self.catalog.names))  # not "something for my desk", "some veg"
+                   and not spelling.kinds_of(head, self.catalog.names)  # not "something for my desk", "some veg"
+                   and not spelling.names_no_thing(head))  # not "a sugar fix"
         asked_where = u.act is Act.ASK_WHERE and u.reference.head_kind == "noun"  # "where are my glasses?"
         other = u.request_type is RequestType.CLEAR and spelling.other_thing(words, head, world.table)  # "a hammer"
         if head and head.isalpha() and (unheard or asked_where or other):
             return Missing(head)
-        return None
+        # a thing asked for that nothing here is, by name or kind ("bring me a blanket, I'm freezing")
+        return next((Missing(noun) for noun in u.asked if spelling.other_thing((noun,), noun, world.table)), None)
 
     def _says_use(self, u: Understanding, missing: Missing) -> bool:
         """Whether the words say more than the missing object's name ("some work done on a

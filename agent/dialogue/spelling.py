@@ -71,7 +71,9 @@ def corrected(u: Understanding, vocabulary: Vocabulary) -> Understanding:
     phrase = " ".join(fixes.get(w, typed_fixes.get(w, w)) for w in item.phrase.split())
     return replace(u, item=replace(item, words=tuple(fixes.get(w, w) for w in item.words),
                                    lemmas=tuple(fixes.get(w, w) for w in item.lemmas), phrase=phrase,
-                                   head=fixes.get(item.head, item.head)))
+                                   head=fixes.get(item.head, item.head)),
+                   asked=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.asked),
+                   mentioned=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.mentioned))
 
 
 def _closest(word: str, vocabulary: Vocabulary) -> str | None:
@@ -133,3 +135,19 @@ def other_thing(words: tuple[str, ...], head: str | None, names: tuple[str, ...]
 def _first_is_thing(word: str) -> bool:
     senses = wordnet().synsets(word)
     return bool(senses) and senses[0].physical
+
+
+def names_no_thing(word: str) -> bool:
+    """Whether WordNet knows the word and its usual sense is no thing one can hold (the "fix" of
+    "a sugar fix", an "idea")."""
+    return bool(wordnet().synsets(word)) and not _first_is_thing(word)
+
+
+def nearest_kind(word: str, names: tuple[str, ...]) -> str | None:
+    """The one object of `names` most like what the word names by WordNet's kinds (a fork is
+    cutlery as a spoon is, a bowl only a utensil): the one sharing most kinds above it, if one does."""
+    kinds = _kinds(word)
+    shared = sorted(((len(kinds & _kinds(name)), name) for name in names), reverse=True)
+    if not shared or not shared[0][0] or len(shared) > 1 and shared[1][0] == shared[0][0]:
+        return None
+    return shared[0][1]

@@ -672,7 +672,6 @@
 
 - name: p1-oh-no-put-it-back
   scene: [remote, book, cup]
-  known_failure: the tagger finds item words in "wrong one ... back down", and the act classifier gives undo about 0.6, short of the 0.8 it needs over item words
   turns:
     - user: could I have the remote?
       expect: {hands_over: remote}
@@ -718,3 +717,57 @@
       expect: {action: propose_plan, says: bottle}
     - user: yes
       expect: {action: hand_over}
+
+# -- issue 14, new wordings (kinds: a thing asked for that is not here, its kind's stand-in, a word
+# that is a use or an idiom, passing on from whoever has it, two things in one command, a plan part
+# replaced by negation, an object told of rather than asked for)
+- name: p5-missing-thing-its-kind-offered
+  scene: [fork, bowl, clock]
+  turns:
+    - user: hand me a spoon so I can eat my soup
+      expect: {says: "no spoon", proposes: fork}
+
+- name: p5-idiom-is-no-missing-thing
+  scene: [cup, book, clock]
+  turns:
+    - user: I could do with a caffeine fix
+      expect: {says: "Do you mean the cup"}
+
+- name: p5-what-is-worked-on-is-no-missing-thing
+  scene: [laptop, book, vase]
+  turns:
+    - user: I still need to finish my essay tonight
+      expect: {says: "Do you mean the"}
+
+- name: p2-done-with-it-pass-it-to-me
+  scene: [book, cup, apple]
+  users: [host, Furong]
+  turns:
+    - user: the book for Furong
+      expect: {hands_over: book, to: Furong}
+    - user: Furong is done reading the book, may I have it now?
+      expect: {hands_over: book, to: host}
+
+- name: p4-take-two-things
+  scene: [fork, bowl, book, clock]
+  turns:
+    - user: I'll take the fork and the bowl
+      expect: {action: propose_plan, says: bowl}
+
+- name: p4-not-that-one-of-two-mine
+  scene: [cup, book, clock, vase]
+  turns:
+    - user: the cup and the book for me
+      expect: {action: propose_plan, says: book}
+    - user: not the book, the clock
+      expect: {action: propose_plan, says: cup}
+    - user: yes
+      expect: {action: hand_over}
+    - user: what have I been given?
+      expect: {act: ask_history, says: cup}
+
+- name: p6-told-of-not-asked-for
+  scene: [remote, cup, book]
+  turns:
+    - user: I've mislaid the remote again, typical
+      expect: {proposes: remote}

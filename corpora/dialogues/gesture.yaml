@@ -125,7 +125,8 @@
       expect: {proposes: [bottle, cup]}
 
 - name: pointing-between-two-fruits-asks-which
-  choice_gap: 1.0
+  # the pointed pair leads the third fruit by about 1.0: a gap of 1.0 sat on that edge
+  choice_gap: 0.5
   scene: [apple, banana, orange, cup, bottle, book]
   turns:
     - user: the fruit over there

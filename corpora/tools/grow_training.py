@@ -591,7 +591,10 @@ def build_feedback(rng, blocked):
     # no + new item info + target change
     for adj, goal in list(P["something_adjectives"].items())[:12]:
         fb(f"No, something {adj} for Furong", "no_info", [adj], "Furong", "Furong", goal)
-    return unique_shuffled(out, blocked, rng)
+    # confirmations of a plan, as written, after the draw: the pools' sampled lines stay as they were
+    confirmations = [{"text": s, "kind": "yes", "item_words": [], "target_word": None, "target": None}
+                     for s in P["feedback_yes_as_written"] if normalise(s) not in blocked]
+    return unique_shuffled(out, blocked, rng) + confirmations
 
 
 def unique_shuffled(records, blocked, rng):

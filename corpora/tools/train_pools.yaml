@@ -197,6 +197,13 @@ feedback_yes: ["yes", "yeah", "yep", "yup", "sure", "yes please", "yes, that's i
   "right", "ok", "okay", "alright", "uh huh", "absolutely", "of course", "definitely", "you got it",
   "spot on", "that's what I wanted", "yes, thank you", "yes, give it to me", "yeah, hand it over", "please do",
   "affirmative", "indeed", "good job", "nice, that's it", "yes, exactly that", "sounds good", "why not", "fine"]
+# Confirmations said to a proposal or a plan in other words (2026-12-20), used as written: no variants
+feedback_yes_as_written: ["do it", "yes, do it", "go right ahead", "proceed", "please proceed", "carry on",
+  "fire away", "let's do it", "yes, all of them", "yes, both of them", "yep, the lot", "sounds like a plan",
+  "that plan works", "yes, that works", "works for me", "fine by me", "ok, do that", "alright, go on",
+  "go on then", "yes, hand them over", "sure thing", "by all means", "make it so", "yes, do all three",
+  "good plan, go", "yeah, get on with it", "yes, start", "that's fine, go", "all good, go ahead",
+  "yes, that's the plan"]
 feedback_no: ["no", "nope", "nah", "no thanks", "not that one", "wrong", "wrong one", "that's wrong",
   "incorrect", "no, that's not it", "not quite", "no way", "negative", "that's not what I meant",
   "not this one", "no, try again", "no, guess again", "that's not right", "hmm, no", "no, sorry",

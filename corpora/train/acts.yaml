@@ -66,7 +66,7 @@ greeting:
   - yo
   - greetings
   - hello, nice to meet you
-  - nice to meet you
+  - pleased to meet you
   - hi, how's it going?
   - how are you?
   - how are you today?
@@ -87,10 +87,40 @@ greeting:
   - hi, I'm here
   - evening!
   - top of the morning to you
+  - hey robot, happy friday
+  - hiya, how's tricks?
+  - good morning everybody
+  - hello, hope you're well
+  - morning, how did you sleep?
+  - oh hey, didn't see you there
+  - well well, hello again
+  - hey, how's the arm today?
+  - hi, nice to see you again
+  - hullo
+  - heya
+  - hey there, how's your evening?
+  - hello, how's it hanging?
+  - afternoon, robot
+  - good day, sir robot
+  - hey, you awake?
+  - hello, are you on?
+  - hi, anybody home?
+  - yo robot, what's happening
+  - hey, it's me again
+  - morning! lovely weather today
+  - hello, sorry I'm late
+  - hi, we've just sat down
+  - howdy partner
+  - hi hi hi
+  - greetings and salutations
+  - hey, how are you holding up?
+  - hello my metal friend
+  - good evening all
+  - hi, how's your shift going?
 
 thanks:
   - thanks a lot for that
-  - thank you so much, robot
+  - thanks so very much, robot
   - cheers for that
   - cheers, much appreciated
   - great, thank you
@@ -139,11 +169,41 @@ thanks:
   - well done robot
   - that's very kind of you
   - you're so helpful
-  - wonderful, thank you so much
+  - wonderful, many thanks
   - great job
   - thx
   - thanks!! that's great
   - oh thank you, it's just right
+  - thanks heaps
+  - thank you, that's spot on
+  - thanks, you legend
+  - cheers mate
+  - oh brilliant, ta
+  - much obliged
+  - thanks, that hits the spot
+  - gracias
+  - thanks ever so much
+  - that's lovely of you, thanks
+  - ah perfect, cheers robot
+  - thank you, I owe you one
+  - thanks for sorting that
+  - nice, thank you kindly
+  - superb, thanks a lot
+  - you've been a great help, thanks
+  - oh that's ideal, thank you
+  - grand, thanks
+  - cheers, that'll do nicely
+  - thank you, that was quick
+  - lovely stuff, thanks
+  - thanks, you saved my day
+  - wow, thank you
+  - thanks, exactly right
+  - ta muchly
+  - thank you, much obliged
+  - aw thanks
+  - thanks, great work
+  - many thanks, robot
+  - that was fast, cheers
 
 goodbye:
   - I'm going to sleep now
@@ -225,6 +285,48 @@ goodbye:
   - we're all set, goodbye
   - ciao
   - ok, bye for today
+  - goodbye, and thanks for everything
+  - bye, have a lovely weekend
+  - see you later, enjoy your day
+  - goodnight, and sleep tight
+  - farewell, have a good rest
+  - bye now, take it easy
+  - cheerio, have a nice afternoon
+  - so long, and have a good week
+  - nighty-night, till tomorrow morning
+  - bye, and have a safe trip
+  - okay that's me, have a good night
+  - right, off I pop, see you
+  - I'm heading to bed, night all
+  - time I made a move, bye
+  - I'd better be going, take care
+  - I'm out of here, bye
+  - we're leaving now, see you soon
+  - bye-bye robot
+  - toodle-oo
+  - adios
+  - later, robot
+  - catch you on the flip side
+  - I'm away home now
+  - that's all from me, goodbye
+  - enjoy your lunch, goodbye
+  - enjoy the rest of your day, bye
+  - see you around, robot
+  - good night and thank you
+  - goodbye and have a good one
+  - bye for today, see you tomorrow
+  - bedtime for me, goodnight
+  - I'm hitting the sack
+  - off to sleep now
+  - I'm going upstairs to bed
+  - right, I'm turning in
+  - I'm going for a nap now
+  - time to sleep, night
+  - I'm heading off to sleep
+  - that's me, I'm going to bed
+  - I'm off home now
+  - ok, I'm out, later
+  - well, I'm going now. bye
 
 capabilities:
   - what's the best way to get things from you?
@@ -288,11 +390,41 @@ capabilities:
   - so what exactly do you do?
   - I don't get it, what do I do?
   - show me what you can do
+  - what's your role here?
+  - whats the point of you
+  - what are you meant to do
+  - tell me your function
+  - what is it you actually do here
+  - remind me what your use is
+  - what do you do around here
+  - what purpose do you serve?
+  - what's your deal, robot?
+  - how are you useful?
+  - what are you here for?
+  - how can you be of use?
+  - whats this robot do
+  - how does asking work with you?
+  - what tasks can you handle?
+  - what do you know how to do?
+  - which jobs do you handle?
+  - could you explain what you're for?
+  - what am I meant to ask you for?
+  - what things can I get you to do?
+  - hmm, how do I work this thing?
+  - I've never used you before, what do you do?
+  - what's the idea with this robot?
+  - how do I get your help?
+  - what sort of help can I expect?
+  - any idea what you can do?
+  - is there a list of things you can do?
+  - what kind of robot are you?
+  - what are your features?
+  - how do people use you?
 
 ask_table:
   - which things are left?
   - what have you got for us?
-  - what's still there?
+  - what still remains there?
   - what do you have left?
   - which objects are there?
   - what's lying there?
@@ -336,6 +468,36 @@ ask_table:
   - what's still available?
   - what's on the table now that you handed things out?
   - name the things on the table
+  - what are you holding?
+  - what are you holding right now?
+  - what's in your hand?
+  - is your gripper empty?
+  - is something in your claw?
+  - are you carrying anything?
+  - what's that you're holding?
+  - what have you got hold of?
+  - what did you pick up just now?
+  - is your hand empty?
+  - what's in your grip at the moment?
+  - what are you clutching?
+  - what still lies about on there?
+  - whats left on it
+  - so what do we still have?
+  - is more stuff lying over there?
+  - what's left to choose from?
+  - which things haven't been handed out?
+  - hmm, what's there now?
+  - what's remaining over there
+  - tell me what's still on the table
+  - how much stuff is left?
+  - tell me the table's contents
+  - is the table empty yet?
+  - what else is lying about?
+  - which items are still up for grabs?
+  - what do you still have for us?
+  - which items lie on the table at present?
+  - okay, what's on there?
+  - list what's left please
 
 ask_where:
   - where is the vase?
@@ -387,6 +549,36 @@ ask_where:
   - where's the handbag gone?
   - where is the mouse?
   - where did you leave the sandwich?
+  - the book, where is it?
+  - which side is the bowl on?
+  - is the cup on my side?
+  - where did the scissors end up?
+  - where on the table is the clock?
+  - which end of the table is the laptop at?
+  - the remote - where is that?
+  - is the bottle near me or near Furong?
+  - where's the spoon sitting?
+  - where exactly did the apple get to?
+  - which part of the table has the vase?
+  - where is the mouse lying?
+  - whereabouts is my phone?
+  - is the teddy bear on the left?
+  - where would the fork be?
+  - where's the orange at?
+  - can you see where the keyboard is?
+  - the clock, is it on my left?
+  - is the banana closer to me?
+  - which way is the bowl?
+  - where can I find the book on the table?
+  - where has the cup got to?
+  - where did you leave the remote?
+  - is the clock on the right side?
+  - tell me where the scissors are
+  - any idea where the laptop is?
+  - umbrella, where's that one?
+  - which side of the table has the mug?
+  - where is the frisbee now?
+  - where's the toothbrush gone?
 
 ask_people:
   - who is around the table?
@@ -429,6 +621,26 @@ ask_people:
   - which people can you see?
   - who's joined us?
   - name the people at the table
+  - who's sitting around here?
+  - anyone else at the table?
+  - who have we got here today?
+  - who's with us today?
+  - who is seated with me?
+  - is it just me here?
+  - who's joined the table?
+  - who's on the other side?
+  - who else are you serving?
+  - how many of us are here?
+  - who's across from me?
+  - who is next to Furong?
+  - am I the only one here?
+  - who's about?
+  - which people are at the table?
+  - tell me who's sitting here
+  - who are you talking to?
+  - who else is around?
+  - is anybody else with me?
+  - who do we have at the table?
 
 ask_history:
   - what did I receive from you?
@@ -481,6 +693,44 @@ ask_history:
   - how many things have you handed over?
   - did you give me something already?
   - what's been handed over?
+  - who ended up with the book?
+  - who has the cup now?
+  - which thing went to me?
+  - what did Furong walk away with?
+  - which item did Furong end up with?
+  - who did the scissors go to?
+  - what did you hand out just now?
+  - what was the last thing you handed over?
+  - who took the remote?
+  - which one did I get?
+  - what ended up with me?
+  - who's got the bowl now?
+  - what was your last move?
+  - what was that you did just now?
+  - tell me what I've received
+  - who received the laptop?
+  - who got given the cake?
+  - so who has what?
+  - which drink did I get?
+  - what have you handed to Furong so far?
+  - which things has Furong had?
+  - who did the last thing go to?
+  - what was given to Furong?
+  - did I get the book or did Furong?
+  - hmm, who got the spoon?
+  - and what did I end up with?
+  - remind me who got what
+  - what went where?
+  - have I had anything yet?
+  - have you given Furong anything?
+  - has Furong had anything?
+  - have I got everything I asked for?
+  - did anything go to Furong?
+  - have you handed me anything yet?
+  - what was I given?
+  - did you do anything just now?
+  - what did you just hand over?
+  - I missed that, who got what?
 
 undo:
   - oh no, that was wrong, put it back
@@ -520,7 +770,7 @@ undo:
   - take that back
   - undo
   - undo that
-  - undo that, please
+  - undo it please, robot
   - undo the last one
   - can you take it back?
   - put it back
@@ -554,6 +804,35 @@ undo:
   - revert that
   - scratch that last one, put it back
   - I'll give it back to you
+  - no, put that back down please
+  - set that back on the table
+  - hmm, place it back down
+  - ah no, set it down again
+  - pop it back on the table
+  - put that one back where it was
+  - ugh, put it back down
+  - actually put it back please
+  - forget that one, it goes back
+  - no wait, set that back down
+  - lay it back down on the table
+  - put the book back down
+  - set the cup back down, please
+  - return the remote to the table
+  - oh no, put the scissors back
+  - actually, set the apple back down
+  - no, give it back to the table
+  - place the bowl back where it was
+  - take that away again, I don't want it
+  - please put the thing back
+  - scratch that, return it
+  - oops, that's the wrong one, set it back
+  - wrong item, put it back down
+  - nope, back it goes
+  - undo that last one please
+  - can you put the mug back down?
+  - could you set it back on the table?
+  - hmm, put that one back on the table
+  - that's not right, put it back
 
 decline:
   - no thanks, I'm fine for now
@@ -611,6 +890,36 @@ decline:
   - I have what I need
   - never mind, I'm not hungry anymore
   - actually forget it, I'm okay
+  - I'll pass, thanks
+  - I think I'll pass
+  - pass, thanks
+  - pass
+  - hmm, I'll give it a miss
+  - on second thoughts, no thanks
+  - actually, I'll skip it
+  - I'll leave it for now
+  - nah, not today
+  - hmm, maybe not
+  - actually no, I'm alright
+  - no, I'll be fine
+  - thinking about it, I don't need it
+  - no, that's alright, forget it
+  - I'm sorted, thanks
+  - nah, you're alright
+  - not for me, thanks
+  - I'll hold off for now
+  - no thanks, I've changed my plans
+  - actually, let's not
+  - I'd rather not
+  - hmm, no, I'll leave it
+  - I'll give that a miss
+  - perhaps another time
+  - not this time, thanks
+  - I'm good without it
+  - eh, I'll pass on that
+  - no, on second thought
+  - no, I'm covered
+  - I'll sit this one out
 
 out_of_scope:
   - could you mop the bathroom floor tomorrow?
@@ -711,6 +1020,36 @@ out_of_scope:
   - lock the front door
   - take a photo of me
   - knit me a scarf
+  - can you make me a coffee in the kitchen?
+  - would you walk to the door and open it?
+  - please go and answer the phone
+  - could you feed the cat in the garden?
+  - can you charge my car?
+  - please call a taxi for me
+  - what's the weather tomorrow?
+  - play some music on the speaker
+  - can you turn the heating up?
+  - clean up the spilled juice on the floor
+  - go and get the mail
+  - could you carry me upstairs?
+  - please peel the potatoes
+  - chop the onions for me
+  - can you look after the baby?
+  - please drive Furong home
+  - order me some shoes online
+  - can you buy a train ticket for me?
+  - tell me a bedtime story
+  - what time is it in Tokyo?
+  - could you do the dishes tonight?
+  - please fix the wifi
+  - can you paint my nails?
+  - would you mow the grass this weekend?
+  - take the dog out for a walk
+  - please fold the laundry upstairs
+  - can you get the car from the garage?
+  - go to the pharmacy and get my pills
+  - can you walk?
+  - do a backflip
 
 # Contrast: these ARE requests (or feedback) and go on as today.
 request:
@@ -791,3 +1130,99 @@ request:
   - I'm off to work, I need my laptop
   - I want to take it back to my room, can I have the book?
   - no, the other thing on the table
+  - could you pass the salt?
+  - can you pass me the remote
+  - pass the book over, please
+  - pass Furong the cup
+  - would you pass me something to read?
+  - put the apple on the table and give me the cup
+  - put the cup down
+  - set the book down
+  - put the scissors down on the table
+  - where can I get a drink?
+  - where would I find something to write with?
+  - who has something sweet? I'm hungry
+  - what's good for a headache?
+  - what have you got to read?
+  - what have you got that's sweet?
+  - anything for a cold?
+  - what have you got for a sore throat?
+  - hi, I need something for my hands
+  - goodbye to my diet, give me the cake
+  - thanks, and can Furong have the book?
+  - after that, the bowl for me please
+  - take the cup to Furong
+  - take the book over to Furong
+  - bring the bowl back to me
+  - give it back to me, I need it again
+  - hmm, I'd like an apple
+  - actually, I want the remote
+  - so, can I have the scissors?
+  - and the spoon for me
+  - oh, and a fork please
+  - hey, pass me the mug
+  - what can I use to open this letter?
+  - which one would keep me dry?
+  - I can't do my homework without a calculator
+  - I'm so bored, give me a game
+  - my mind is wandering, something to read please
+  - keep in mind I'm vegetarian, something to eat please
+  - I've been thinking, can I have the book?
+  - where can I put my pens?
+  - where do I keep these coins?
+  - where could I store my notes?
+  - where's the cup? hand it to me please
+  - where is the book? I want it
+  - I'm going out, I need an umbrella
+  - I'm off to the park, something to play with please
+  - before bed, something to read please
+  - time for a shower before bed, I need a towel
+  - bedtime soon, something to cuddle please
+  - time to wash up before I sleep
+  - before I go to sleep I want something to read
+  - time to brush my hair, is there a comb?
+  - would you mind passing me the cup?
+  - if you don't mind, I'd like the remote
+  - would you mind handing Furong the book?
+  - mind passing the bowl over?
+  # 2026-12-20 (session 10): requests that look like other acts, by kind, in our own words.
+  # Claiming an object ("I'll take ...") is not declining one ("I'll pass").
+  - I'll take the mug, cheers
+  - I'll have the red one
+  - I'll grab the banana then
+  - I'll take whatever is nearest you
+  - I'll have that, thank you
+  - oh nice, I'll take it
+  - I'd love the book on the left
+  - I'll go for the small one, thanks
+  - I'll have the long thing by the bowl
+  - I'll take the shiny one at the back
+  # Fetching an object by its looks or place is a request, fetching from elsewhere is not.
+  - fetch me the blue thing
+  - fetch the round one near Furong for me
+  - grab me the tall thing at the back
+  - pass over the soft thing, please
+  - pass over the one on the right
+  - bring me the striped thing over there
+  - fetch me the heavy one
+  - grab the tiny device for me
+  # Wants and feelings asked as questions.
+  - have you something to nibble?
+  - anything going to drink?
+  - is there something I could write with?
+  - any chance of something warm to wear?
+  - doesn't anybody else feel chilly?
+  - why is my throat so dry?
+  - isn't it freezing today?
+  - can you reach the stapler for me?
+  - is the mug free? I'd like it
+  - could I borrow your scissors?
+  # An object named first, then what is wanted of it.
+  - the umbrella, can I have it?
+  - that banana, is it for me?
+  - the book by the lamp, could you pass it?
+  - my phone, could you hand it over?
+  # Spotting an object and taking it.
+  - ooh, is that cake? I want some
+  - wait, are those scissors? pass them here
+  - is that an apple? lovely, give it here
