@@ -48,6 +48,10 @@ class WordVectors:
     def __contains__(self, word: str) -> bool:
         return self._row(word) is not None
 
+    def frequency_rank(self, word: str) -> int | None:
+        """The word's row: GloVe lists its words from the most frequent down."""
+        return self._row(word)
+
     def get(self, word: str) -> np.ndarray | None:
         i = self._row(word)
         return None if i is None else self.vectors[i]

@@ -15,6 +15,8 @@ ITEM, TARGET, NONE = "item", "target", "none"
 NOUNS = {"NOUN", "PROPN"}
 PREDICATIVE = {"acomp", "attr", "oprd"}
 RESULT_DEPS = {"prt", "acomp", "oprd", "xcomp", "ccomp"}  # "keep it up", "get it open"
+CLAUSE_DEPS = {"relcl", "acl", "ccomp", "advcl"}
+SUBJECT_DEPS = {"nsubj", "nsubjpass"}
 FEELING_POS = {"ADJ", "VERB", "ADV"}
 GIVING_VERBS = frozenset({"give", "bring", "pass", "hand", "take", "put", "send", "deliver", "get", "leave"})
 # Words that judge or point rather than describe ("the wrong one", "the other one").
@@ -33,15 +35,22 @@ def is_person(token: Token, users: frozenset[str]) -> bool:
 
 
 def _scope(token: Token) -> list[Token]:
-    """A phrase without its coordinated or apposed parts ("the spoon, not the fork")."""
+    """A phrase without its coordinated or apposed parts ("the spoon, not the fork"), nor a
+    clause of its own ("no idea where her phone went" does not rule the phone out)."""
     found = [token]
     for child in token.children:
-        if child.dep_ not in {"conj", "cc", "appos", "punct", "neg"}:
+        if child.dep_ not in {"conj", "cc", "appos", "punct", "neg"} and not _own_clause(child):
             found += _scope(child)
     return found
 
 
-def _unable(verb: Token) -> bool:
+def _own_clause(token: Token) -> bool:
+    """A clause with a subject that names something ("where her phone went"), not a relative
+    pronoun ("the one that is broken")."""
+    return token.dep_ in CLAUSE_DEPS and any(c.dep_ in SUBJECT_DEPS and c.pos_ in NOUNS for c in token.children)
+
+
+def unable(verb: Token) -> bool:
     """Not being able to get at a thing ("can't find my phone", "couldn't reach the cup"): a verb
     that frames a request, under a modal of ability, with a plain object. "I can't keep my head
     up", "can't get it open" say what cannot be done with it, as before."""
@@ -58,7 +67,7 @@ def negated_tokens(doc: Doc) -> set[int]:
             continue
         if token.lower_ == "no" and doc[token.i + 1].is_punct:
             continue  # "No, ..." answers the question; it negates nothing in the sentence
-        if token.dep_ == "neg" and _unable(token.head):
+        if token.dep_ == "neg" and unable(token.head):
             continue  # "I can't find my phone": the speaker lacks it, and asks for it
         if token.dep_ == "neg" and token.head.pos_ in {"VERB", "AUX"} and token.head.i > token.i:
             scopes = [c for c in token.head.children if c.dep_ in {"dobj", "attr", "xcomp", "acomp"}]

@@ -19,10 +19,11 @@ from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.references import antecedent, noun_form, recipient, references
-from nlu.rules import ITEM, TARGET, label, negated_tokens
+from nlu.rules import ITEM, TARGET, label, negated_tokens, unable
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
 MAX_ITEM_WORDS = 3
+PAST_TAGS = {"VBD", "VBN"}  # "where her phone went": what happened to a thing
 PART_FILLERS = frozenset({"and", "then", "also"})  # what opens a part after its comma or "and"
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
 MIN_KNOWN_WORDS = 0.5  # without a stop word, the share of words seen in training (or names)
@@ -282,8 +283,9 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
 
 
 def _nouns(doc: Doc, negated: set[int], users: frozenset[str]) -> list[Token]:
-    """The nouns that may name a thing: not a compound's modifier, a placeholder or a person."""
-    return [t for t in doc if t.pos_ == "NOUN" and t.is_alpha and t.i not in negated and t.dep_ != "compound"
+    """The nouns that may name a thing, an adjective used as one included ("lost the remote"):
+    not a compound's modifier, a placeholder or a person."""
+    return [t for t in doc if (t.pos_ == "NOUN" or _nominal(t)) and t.is_alpha and t.i not in negated and t.dep_ != "compound"
             and t.lower_ not in PLACEHOLDERS and t.lower_ not in users]
 
 
@@ -292,16 +294,31 @@ def _asked(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...
     blanket", "do you have a tablet?", "could do with a sugar fix"), or under no verb at all ("a
     fork please"); not a noun a content verb governs ("watch a film", "on this sofa" I'm freezing
     on) or one of the speaker's own ("finish my slides")."""
-    return tuple(noun_form(t) for t in _nouns(doc, negated, users) if _asking(_verb_above(t))
-                 and not any(c.dep_ == "poss" and c.pos_ == "PRON" for c in t.children))
+    return tuple(noun_form(t) for t in _nouns(doc, negated, users) if _asking(verb := _verb_above(t))
+                 and not _lacked(verb) and not any(c.dep_ == "poss" and c.pos_ == "PRON" for c in t.children))
 
 
 def _mentioned(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:
-    """The nouns a content verb governs: what the words tell of a thing, not ask for ("I've lost
-    the remote", "dying for a cup of tea")."""
+    """The nouns a content verb governs or has as its subject, or a verb of getting that cannot:
+    what the words tell of a thing, not ask for ("I've lost the remote", "dying for a cup of
+    tea", "no idea where her phone went", "I can't find my phone")."""
     return tuple(noun_form(t) for t in _nouns(doc, negated, users)
-                 if (verb := _verb_above(t)) is not None and not _asking(verb)
-                 and t.dep_ in {"dobj", "pobj"} and verb in {t.head, t.head.head} and verb.pos_ == "VERB")
+                 if (verb := _verb_above(t)) is not None and verb.pos_ == "VERB"
+                 and (_objected(t, verb) and (not _asking(verb) or _lacked(verb)) or _subject_alone(t, verb)))
+
+
+def _nominal(token: Token) -> bool:
+    return token.pos_ == "ADJ" and token.dep_ in {"dobj", "pobj", "nsubj"} and any(c.dep_ == "det" for c in token.children)
+
+
+def _objected(noun: Token, verb: Token) -> bool:
+    return noun.dep_ in {"dobj", "pobj"} and verb in {noun.head, noun.head.head}
+
+
+def _subject_alone(noun: Token, verb: Token) -> bool:
+    """The subject of a past verb without an object: what happened to it ("where her phone went")."""
+    return (noun.dep_ == "nsubj" and verb == noun.head and verb.tag_ in PAST_TAGS
+            and not any(c.dep_ in {"dobj", "dative"} for c in verb.children))
 
 
 def _verb_above(token: Token) -> Token | None:
@@ -310,6 +327,11 @@ def _verb_above(token: Token) -> Token | None:
         if token.pos_ in {"VERB", "AUX"}:
             return token
     return None
+
+
+def _lacked(verb: Token | None) -> bool:
+    """"can't find", "couldn't reach": a verb of getting, negated under a modal of ability."""
+    return verb is not None and unable(verb) and any(c.dep_ == "neg" for c in verb.children)
 
 
 def _asking(verb: Token | None) -> bool:

@@ -20,6 +20,7 @@ from agent.evaluation.suites import load_file, run_dialogues
 from agent.learning import artefacts
 from agent.learning.artefacts import act_model, trained
 from nlu import acts, understand
+from nlu import model as nlu_model
 from nlu.parse import parse
 from nlu.understanding import Act, Kind
 
@@ -190,7 +191,7 @@ def test_a_new_request_drops_the_open_question():
     assert asked.decision.action is Action.ASK_CHOICE
     turn = manager.turn("actually I'm really thirsty")
     assert turn.decision.item == "bottle" and turn.decision.dropped == asked.decision.items
-    assert turn.reply.startswith("OK, not the")
+    assert turn.reply.startswith("OK, forget my question about the " + " or the ".join(asked.decision.items) + ".")
 
 
 def test_an_object_that_is_not_on_the_table_is_named():
@@ -284,6 +285,16 @@ def test_misspelt_object_words_are_read():
     assert "glass" not in kept.understanding.item.words  # "class" is a word, no misspelt "glass"
 
 
+@pytest.mark.parametrize("typed, read", [
+    ("banan", "banana"),    # a GloVe word, but far rarer than the object's name
+    ("bananna", "banana"),  # no word at all
+    ("cable", None),        # a word in its own right, one edit from "table"
+    ("class", None),
+])
+def test_a_rare_word_one_edit_from_an_object_is_a_typo(typed, read):
+    assert spelling.closest(typed, spelling.vocabulary(nlu_model.load())) == read
+
+
 def test_a_misspelling_is_read_as_typed_when_its_lemma_is_too_far():
     turn = _manager(("scissors", "book", "cup")).turn("could you pass me the scissers")
     assert turn.understanding.item.said == ("scissers",) and "scissors" in turn.understanding.item.words
@@ -335,9 +346,20 @@ def test_not_wanting_a_thing_still_rules_it_out():
     assert u.negated == ("banana",) and "banana" not in u.item.words
 
 
-def test_a_lost_object_is_asked_for():
-    turn = _manager(("remote", "book", "cup")).turn("I can't find the remote anywhere")
-    assert turn.decision.item == "remote" and turn.decision.action in {Action.PROPOSE, Action.HAND_OVER}
+@pytest.mark.parametrize("text, item", [
+    ("I can't find the remote anywhere", "remote"),
+    ("ugh, I cannot find my toothbrush", "toothbrush"),
+    ("Furong has no idea where her phone went", "cell phone"),
+])
+def test_a_lost_object_is_asked_for(text, item):
+    turn = _manager(("remote", "toothbrush", "cell phone", "book", "cup")).turn(text)
+    assert turn.decision.action is Action.PROPOSE and turn.decision.item == item
+
+
+def test_an_answer_with_nothing_asked_is_a_request():
+    manager = _manager(("book", "cup", "apple"))
+    assert manager.turn("yes").decision.action is Action.NOTHING_PENDING
+    assert manager.turn("ok then, something to read").decision.items == ("book",)
 
 
 # -- the report's conversation sections -------------------------------------------------------------

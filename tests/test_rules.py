@@ -59,6 +59,9 @@ def test_possessive_name_is_the_target():
     ("Furong couldn't reach the cup", set()),
     ("I can't eat the cake, I'm full", {"cake"}),
     ("I'm so tired that I can't keep my head up.", {"my", "head"}),  # what cannot be done with it
+    # a clause of its own is not in the scope: it tells where the thing went
+    ("Furong has no idea where her phone went", {"idea"}),
+    ("I want no cup that is chipped", {"cup", "that", "chipped"}),
 ])
 def test_negation_scope(text, negated):
     doc = parse(text)

@@ -177,7 +177,8 @@ class DialogueManager:
         if request is not None and request.question is not None:
             return self._answered_open(u, request)
         if request is None or not request.offered:
-            if u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE} or (u.kind is Kind.NO_INFO and not u.item):
+            # "ok then, something to read" with nothing asked: its words are a request
+            if u.kind in {Kind.YES, Kind.NO, Kind.OTHER_ONE, Kind.NO_INFO} and not u.item:
                 return Decided(Decision(Action.NOTHING_PENDING), request)
             return self._start(u, pointed=pointing)
         return self._answered_offer(u, request, pointing)

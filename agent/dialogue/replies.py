@@ -41,7 +41,8 @@ def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker
     if decision.taken_back is not None:
         notes.append(f"Sorry: I took the {decision.taken_back} back, it is on the table again.")
     if decision.dropped:
-        notes.append(f"OK, not {' or '.join(f'the {item}' for item in decision.dropped)} then.")
+        # the question, not its objects: the new request may want one of them ("a drink for Furong")
+        notes.append(f"OK, forget my question about {' or '.join(f'the {item}' for item in decision.dropped)}.")
     if decision.missing is not None:
         notes.append(not_here(decision.missing, speaker))
     said = _reply(decision, u, outcome, speaker, request)

@@ -3,10 +3,11 @@ aliases; and what kind of thing an object word names (WordNet): "veg" names the 
 "hammer" is nothing the catalog has.
 
 An item word is corrected only when it is no word the agent knows (the catalog's names, aliases
-and knowledge, the training corpus's words, GloVe's 400,000 words: "class" is no misspelt "glass")
-and one object word is within one edit of it (two for long words), counting a swap of two
-neighbouring letters as one edit (rapidfuzz's optimal string alignment distance). Only unknown
-item words are looked up, in a few hundred words.
+and knowledge, the training corpus's words) and one object word is within one edit of it (two for
+long words), counting a swap of two neighbouring letters as one edit (rapidfuzz's optimal string
+alignment distance). A word GloVe has must also be far rarer than that object word (a noisy
+channel: "banan", row 253,839 of GloVe's frequency order, is a typed "banana", row 10,705; "class"
+is no misspelt "glass"). Only unknown item words are looked up, in a few hundred words.
 """
 from __future__ import annotations
 
@@ -20,10 +21,13 @@ from grounding.catalog import load_catalog
 from grounding.embeddings import word_vectors
 from grounding.wordnet import PLANT, wordnet
 from nlu.model import NluModel
-from nlu.understanding import Understanding
+from nlu.understanding import Kind, Understanding
 
 MIN_LENGTH = 5        # shorter words are one edit from too many others ("cap", "cup")
 LONG_WORD = 9         # from this length two edits are still a misspelling
+# A word GloVe has is read as an object word one edit away only when it is this many times rarer:
+# a slip of the keyboard is then likelier than the rare word ("bowel" for "bowl", not "cap" for "cup").
+RARER = 20
 
 
 @dataclass(frozen=True)
@@ -31,8 +35,6 @@ class Vocabulary:
     object_words: frozenset[str]   # what a misspelt word may be read as
     known: frozenset[str]          # the catalog's and the request corpus's words
 
-    def spelt_right(self, word: str) -> bool:
-        return word in self.known or word in word_vectors()
 
 
 @lru_cache(maxsize=1)
@@ -63,27 +65,34 @@ def corrected(u: Understanding, vocabulary: Vocabulary) -> Understanding:
     # the lemma first ("bananna"), then the word as typed: an unknown "sissors" is lemmatised
     # to "sissor", two edits from "scissors" where the typed word is one
     typed = dict(zip(item.words, item.said))
-    fixes = {w: _closest(w, vocabulary) or _closest(typed.get(w, w), vocabulary) for w in item.words}
+    fixes = {w: closest(w, vocabulary) or closest(typed.get(w, w), vocabulary) for w in item.words}
     fixes = {w: fix for w, fix in fixes.items() if fix is not None}
     if not fixes:
         return u
     typed_fixes = {typed.get(w, w): fix for w, fix in fixes.items()}
     phrase = " ".join(fixes.get(w, typed_fixes.get(w, w)) for w in item.phrase.split())
-    return replace(u, item=replace(item, words=tuple(fixes.get(w, w) for w in item.words),
+    # an object's name is a request, as understand() reads "the bottle please" ("the bowel please")
+    kind = Kind.REQUEST if u.kind is Kind.YES else u.kind
+    return replace(u, kind=kind, item=replace(item, words=tuple(fixes.get(w, w) for w in item.words),
                                    lemmas=tuple(fixes.get(w, w) for w in item.lemmas), phrase=phrase,
                                    head=fixes.get(item.head, item.head)),
                    asked=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.asked),
                    mentioned=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.mentioned))
 
 
-def _closest(word: str, vocabulary: Vocabulary) -> str | None:
-    if len(word) < MIN_LENGTH or not word.isalpha() or vocabulary.spelt_right(word):
+def closest(word: str, vocabulary: Vocabulary) -> str | None:
+    """The object word `word` is a misspelling of, when one clearly is (see the module's note)."""
+    if len(word) < MIN_LENGTH or not word.isalpha() or word in vocabulary.known:
         return None
     allowed = 2 if len(word) >= LONG_WORD else 1
     close = process.extract(word, vocabulary.object_words, scorer=OSA.distance, score_cutoff=allowed, limit=2)
     if not close or len(close) > 1 and close[1][1] == close[0][1]:
         return None  # nothing close, or two words equally close: no guess
-    return close[0][0]
+    best = close[0][0]
+    rank, best_rank = word_vectors().frequency_rank(word), word_vectors().frequency_rank(best)
+    if rank is not None and (best_rank is None or rank < RARER * best_rank):
+        return None  # a word in its own right
+    return best
 
 
 # -- what kind of thing a word names (WordNet) --------------------------------------------------

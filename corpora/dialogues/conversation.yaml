@@ -314,7 +314,7 @@
     - user: I'd like a pet
       expect: {action: ask_choice}
     - user: oh, it just started raining and I have to go out
-      expect: {proposes: umbrella, says: "OK, not the"}
+      expect: {proposes: umbrella, says: "forget my question"}
     - user: the umbrella
       expect: {hands_over: umbrella}
 
@@ -324,7 +324,7 @@
     - user: I'm bored
       expect: {proposes: book}
     - user: wait, I'm actually really thirsty
-      expect: {proposes: bottle, says: "not the book"}
+      expect: {proposes: bottle, says: "forget my question about the book"}
 
 - name: p3-answer-by-name-still-answers
   scene: [apple, banana, book, cup]
