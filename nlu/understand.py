@@ -174,15 +174,18 @@ def _read(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Understa
 
 def _parts(doc: Doc, users: tuple[str, ...], speaker: str) -> tuple[Understanding, ...]:
     """The requests of a sentence that coordinates things or clauses ("the apple for me and the
-    book for Furong", "I'm thirsty and Furong wants something to read"): the spans between its
-    commas and "and"s, each read from the one parse (no parse again)."""
+    book for Furong", "I'm thirsty and Furong wants something to read", "hand me the cup then
+    give Furong the apple"): the spans between its commas, "and"s and "then"s, each read from the
+    one parse (no parse again)."""
     deps = [t.dep_ for t in doc]
     subjects = deps.count("nsubj") + deps.count("nsubjpass")
-    if deps.count("ROOT") < 2 and subjects < 2 and "conj" not in deps and "appos" not in deps:
+    verbs_with_objects = sum(t.pos_ == "VERB" and any(c.dep_ == "dobj" for c in t.children) for t in doc)
+    if (deps.count("ROOT") < 2 and subjects < 2 and verbs_with_objects < 2 and "conj" not in deps
+            and "appos" not in deps):
         return ()
     spans, start = [], 0
     for token in doc:
-        if token.text == "," or token.lower_ == "and":
+        if token.text == "," or token.lower_ == "and" or token.lower_ == "then" and token.i > start:
             spans.append(doc[start:token.i])
             start = token.i + 1
         elif token.i == start and token.lower_ in PART_FILLERS:

@@ -277,6 +277,29 @@ def test_several_requests_are_one_plan_confirmed_once():
     assert manager.session.request is None
 
 
+@pytest.mark.parametrize("text, plan", [
+    ("give Furong the umbrella, then pass me the book", [("umbrella", "Furong"), ("book", "host")]),
+    ("hand me the cup then give Furong the apple", [("cup", "host"), ("apple", "Furong")]),
+])
+def test_requests_one_after_the_other_are_one_plan(text, plan):
+    proposed = _manager(("apple", "cup", "book", "umbrella")).turn(text)
+    assert [(d.item, d.to) for d in proposed.decision.plan] == plan
+
+
+def test_two_people_wanting_something_is_a_plan_of_their_best_objects():
+    manager = _manager(("apple", "bottle", "book", "umbrella"))
+    proposed = manager.turn("I'm hungry and Furong is thirsty")
+    assert [(d.item, d.to) for d in proposed.decision.plan] == [("apple", "host"), ("bottle", "Furong")]
+    assert proposed.reply == "Shall I hand the apple to you and then the bottle to Furong?"
+    fragment = _manager(("apple", "bottle", "book", "scissors")).turn("the scissors for Furong and a drink for me")
+    assert [(d.item, d.to) for d in fragment.decision.plan] == [("scissors", "Furong"), ("bottle", "host")]
+
+
+def test_a_plan_names_each_person_once_for_their_objects_in_a_row():
+    proposed = _manager(("apple", "cup", "book")).turn("could I get the apple and the book?")
+    assert proposed.reply == "Shall I hand the apple and then the book to you?"
+
+
 def test_misspelt_object_words_are_read():
     turn = _manager(("apple", "orange", "banana")).turn("can I have the ornage")
     assert turn.decision.item == "orange"

@@ -295,32 +295,38 @@ class DialogueManager:
         if not u.item or not u.parts:
             return ()
         parts = [spelling.corrected(part, self.vocabulary) for part in u.parts]
-        recipients = list(accumulate((p.target for p in parts), lambda to, target: target or to,
-                                     initial=self.session.speaker))[1:]
+        # a part read alone may take "he" for a user the whole sentence says it is not ("my nephew ...")
+        targets = (p.target if p.target in u.people else None for p in parts)
+        recipients = list(accumulate(targets, lambda to, target: target or to, initial=self.session.speaker))[1:]
         if sum(bool(named(p.item.words, self.table)) for p in parts) < 2 and len(set(recipients)) < 2:
             return ()  # no two objects named, for one person: nothing says it is two requests
-        plan = []
+        plan, several = [], len(set(recipients)) > 1
         for part, to in zip(parts, recipients):
-            item = self._part_item(part, to, frozenset(d.item for d in plan), u.request_type)
+            item = self._part_item(part, to, frozenset(d.item for d in plan), u.request_type, several)
             if item is not None:
                 plan.append(Delivery(item, to))
         return tuple(plan) if len(plan) > 1 else ()
 
     def _part_item(self, part: Understanding, to: str, planned: frozenset[str],
-                   whole: RequestType | None) -> str | None:
+                   whole: RequestType | None, several: bool) -> str | None:
         """The one object a part of a plan asks for: the one it names, else, for a sentence that
         says who wants it ("Furong wants something to read"), the one object the policy proposes
         on its words alone; none when an earlier part has it ("I'm thirsty, can I have the
         bottle?" asks once). A feeling, in the part or the `whole` utterance, names things in
-        passing ("so many books to carry and my bag is full")."""
+        passing ("so many books to carry and my bag is full"). When the parts are for `several`
+        people, each is a request of its own ("a drink for me"): its best object goes in the plan,
+        which is confirmed before anything is handed over."""
         passing = RequestType.FEELING in {part.request_type, whole}
         names = frozenset() if passing else named(part.item.words, self.table)
         if names or not part.item:
             return next(iter(names)) if len(names) == 1 and not names <= planned else None
-        if part.kind is not Kind.REQUEST or not part.clause or part.target is None:
+        if part.kind is not Kind.REQUEST or not several and (not part.clause or part.target is None):
             return None  # a sentence that says who wants it, not a fragment ("and a bag")
         request = RequestState(queries=(query_of(part),), target=to)
-        move = next_move(self.policy, self._ranking(request), request)
+        ranking = self._ranking(request)
+        if several:
+            return next((item for item in ranking.items if item not in planned), None)
+        move = next_move(self.policy, ranking, request)
         fits = move.action in {Action.PROPOSE, Action.HAND_OVER} and move.items[0] not in planned
         return move.items[0] if fits else None
 

@@ -114,7 +114,10 @@ def _open_question(request: RequestState | None, speaker: str) -> str:
 
 
 def _plan(decision: Decision, speaker: str, joint: str) -> str:
-    return joint.join(f"the {d.item} to {person(d.to, speaker)}" for d in decision.plan)
+    """"the apple to you and then the book to Furong"; a person named once for their objects in a row."""
+    said = [f"the {d.item}" if later is not None and later.to == d.to else f"the {d.item} to {person(d.to, speaker)}"
+            for d, later in zip(decision.plan, (*decision.plan[1:], None))]
+    return joint.join(said)
 
 
 # -- dialogue acts answered from the world ------------------------------------------------------

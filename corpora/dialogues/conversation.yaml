@@ -369,9 +369,9 @@
   scene: [apple, book, cup, bottle]
   turns:
     - user: could I get the bottle and the book please
-      expect: {action: propose_plan, says: "the bottle to you and then the book to you"}
+      expect: {action: propose_plan, says: "the bottle and then the book to you"}
     - user: yes
-      expect: {action: hand_over, says: "the bottle to you and the book to you"}
+      expect: {action: hand_over, says: "the bottle and the book to you"}
     - user: what remains on the table?
       expect: {act: ask_table, says: "the apple and the cup"}
 
