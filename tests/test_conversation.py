@@ -194,6 +194,22 @@ def test_a_new_request_drops_the_open_question():
     assert turn.reply.startswith("OK, forget my question about the " + " or the ".join(asked.decision.items) + ".")
 
 
+def test_a_need_said_anew_to_a_no_is_a_new_request():
+    learned = trained().with_choice_gap(1.0)
+    manager = learned.manager(("bottle", "cup", "apple", "banana"), ("host", "Furong"), "host")
+    asked = manager.turn("I'm thirsty")
+    assert set(asked.decision.items) <= {"bottle", "cup"}
+    turn = manager.turn("no, I'm hungry actually")
+    assert turn.decision.dropped == asked.decision.items
+    assert turn.decision.items and set(turn.decision.items) <= {"apple", "banana"}
+
+
+def test_preferring_something_else_is_a_request_not_a_decline():
+    u = understand("actually I'd rather read something", ("host", "Furong"), "host", None, act_model())
+    assert u.act is Act.REQUEST
+    assert understand("I'd rather not", ("host", "Furong"), "host", None, act_model()).act is Act.DECLINE
+
+
 def test_an_object_that_is_not_on_the_table_is_named():
     turn = _manager(("apple", "orange", "book")).turn("could I have the banana please")
     assert turn.decision.missing is not None and "no banana on the table" in turn.reply

@@ -198,6 +198,11 @@ class DialogueManager:
                 return answered
         elif u.kind in TARGET_ONLY_KINDS and u.target:  # "not for me, for Furong"
             return self._offer(request, request.offered, self._ranking(request))
+        if (u.kind is Kind.NO_INFO and u.clause and u.request_type is RequestType.FEELING
+                and not named(u.item.words, request.offered)):
+            # "no, I'm hungry actually": a feeling said anew is a new request, not more about the old
+            # one ("no, something I can write with" still is), for the same person
+            return self._start(replace(u, target=u.target or request.target), abandoned=request, pointed=pointing)
         if u.kind is Kind.NO_INFO or (not u.clause and (len(request.offered) > 1 or u.target is None)):
             # "the red fruit" / "something crunchy" while an offer is open: more about the same
             return self._refine(u, request)

@@ -1226,3 +1226,10 @@ request:
   - ooh, is that cake? I want some
   - wait, are those scissors? pass them here
   - is that an apple? lovely, give it here
+  # Preferring something else is a request ("I'd rather not" declines).
+  - I'd rather have some fruit
+  - I'd prefer something to read
+  - I'd much rather have the cup
+  - rather the book, actually
+  - actually I'd sooner have a drink
+  - I'd rather play with something
