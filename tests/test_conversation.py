@@ -204,6 +204,14 @@ def test_a_need_said_anew_to_a_no_is_a_new_request():
     assert turn.decision.items and set(turn.decision.items) <= {"apple", "banana"}
 
 
+def test_never_mind_with_a_new_need_is_a_new_request():
+    manager = _manager(("bottle", "cup", "book"))
+    asked = manager.turn("I'm thirsty")
+    turn = manager.turn("forget it. I want something to read")
+    assert turn.decision.items == ("book",) and turn.decision.dropped == asked.decision.items
+    assert manager.turn("never mind").decision.action is Action.CANCEL
+
+
 def test_preferring_something_else_is_a_request_not_a_decline():
     u = understand("actually I'd rather read something", ("host", "Furong"), "host", None, act_model())
     assert u.act is Act.REQUEST

@@ -158,6 +158,10 @@ class DialogueManager:
             request = replace(request, pointed=pointing)
         if u.kind is Kind.UNKNOWN:
             return Decided(Decision(Action.NOT_UNDERSTOOD), request)
+        if u.kind is Kind.NEVER_MIND and u.act is Act.REQUEST and u.item:
+            # "I'm bored out of my mind", "forget it. I'm freezing": the act classifier, which knows
+            # requests from declines, hears a request with words of what is wanted
+            return self._start(replace(u, kind=Kind.REQUEST), abandoned=request if request and request.offered else None)
         if u.kind is Kind.NEVER_MIND:
             return Decided(Decision(Action.CANCEL), request, closed_rr=0.0 if request else None)
         passed = self._passed_on(u, request)
