@@ -204,6 +204,15 @@ def test_a_need_said_anew_to_a_no_is_a_new_request():
     assert turn.decision.items and set(turn.decision.items) <= {"apple", "banana"}
 
 
+def test_a_yes_whose_words_want_another_object_proposes_that_one():
+    manager = _manager(("scissors", "book", "bottle", "apple"))
+    assert manager.turn("something to drink").decision.items == ("bottle",)
+    assert manager.turn("yes please, I'm so thirsty").decision.action is Action.HAND_OVER  # the same object
+    manager.turn("I need a pencil")  # not here: the closest by use is offered
+    turn = manager.turn("ok then, something to read")
+    assert turn.decision.action is Action.PROPOSE and turn.decision.items == ("book",)
+
+
 def test_never_mind_with_a_new_need_is_a_new_request():
     manager = _manager(("bottle", "cup", "book"))
     asked = manager.turn("I'm thirsty")

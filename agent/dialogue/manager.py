@@ -192,6 +192,8 @@ class DialogueManager:
         if u.kind is Kind.YES:
             if len(request.offered) > 1:  # "yes" to "the bottle or the cup?" chooses nothing
                 return Decided(Decision(Action.ASK_CHOICE, request.offered, request.target), request)
+            if u.item and self._ranking(request.with_query(query_of(u))).best != request.offered[0]:
+                return self._refine(u, request)  # "ok then, something to read": its words want another
             return self._accept(request, request.offered[0])
         if u.kind in {Kind.NO, Kind.OTHER_ONE}:
             return self._propose(request.rejecting(request.offered))
