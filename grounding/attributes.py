@@ -400,7 +400,7 @@ def phrase_scores(phrase: str, weights: np.ndarray) -> np.ndarray:
 
 def scene_scores(phrase: str, objects: Sequence[DetectedObject], weights: np.ndarray) -> np.ndarray:
     index = object_index()
-    return phrase_scores(phrase, weights)[[index.position(o.name) for o in objects]]
+    return phrase_scores(phrase, weights)[index.rows([o.name for o in objects])]
 
 
 def find_landmark(relation, objects: Sequence[DetectedObject], people: Mapping[str, tuple[float, float]],

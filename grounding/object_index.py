@@ -4,7 +4,7 @@ from __future__ import annotations
 import hashlib
 import sys
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
@@ -34,7 +34,15 @@ class ObjectIndex:
         return any(label <= words for label in self.label_words[position])
 
     def position(self, name: str) -> int:
-        return self.names.index(name)
+        return self._positions[name]
+
+    def rows(self, names: tuple[str, ...] | list[str]) -> list[int]:
+        """Each object's catalog row: a turn looks its scene up several times."""
+        return [self._positions[name] for name in names]
+
+    @cached_property
+    def _positions(self) -> dict[str, int]:
+        return {name: i for i, name in enumerate(self.names)}
 
 
 def _build(catalog: Catalog) -> ObjectIndex:

@@ -86,7 +86,6 @@ def _starts(owner: np.ndarray) -> np.ndarray:
 @dataclass(frozen=True)
 class _Layout:
     """What evidence needs of an index besides its vectors, derived once per catalog, not per turn."""
-    positions: Mapping[str, int]   # each object's catalog row
     label_starts: np.ndarray
     knowledge_starts: np.ndarray
     glove: np.ndarray              # the GloVe vectors of every name and alias, one matrix
@@ -100,22 +99,16 @@ def _layout(index: ObjectIndex) -> _Layout:
     if index not in _LAYOUTS:
         vectors = [v for labels in index.glove_labels for v in labels]
         owners = [i for i, labels in enumerate(index.glove_labels) for _ in labels]
-        _LAYOUTS[index] = _Layout({name: i for i, name in enumerate(index.names)},
-                                  _starts(index.label_owner), _starts(index.knowledge_owner),
+        _LAYOUTS[index] = _Layout(_starts(index.label_owner), _starts(index.knowledge_owner),
                                   np.array(vectors, dtype=np.float32), _starts(np.array(owners)))
     return _LAYOUTS[index]
-
-
-def _rows(index: ObjectIndex, names: tuple[str, ...]) -> list[int]:
-    positions = _layout(index).positions
-    return [positions[name] for name in names]
 
 
 def evidence(query: Query, scene: tuple[str, ...], index: ObjectIndex | None = None) -> np.ndarray:
     """The feature matrix: one row per scene object, one column per FEATURES entry."""
     index = index or object_index()
     layout = _layout(index)
-    rows = np.array(_rows(index, scene))
+    rows = np.array(index.rows(scene))
     words = [w for w in dict.fromkeys(query.words) if w]
     texts = [query.sentence, query.phrase or query.sentence, *words]
     vectors = encode(texts)
@@ -160,7 +153,7 @@ def _ranking(names: list[str], scores: np.ndarray) -> Ranking:
 def baseline_scores(sentence: str, scene: tuple[str, ...]) -> np.ndarray:
     """The whole-sentence MiniLM baseline: the sentence against "a <name>", nothing else."""
     index = object_index()
-    return index.name_vectors[_rows(index, scene)] @ encode([sentence])[0]
+    return index.name_vectors[index.rows(scene)] @ encode([sentence])[0]
 
 
 def standardise(catalog_scores: np.ndarray) -> np.ndarray:
@@ -179,14 +172,14 @@ def rank(queries: list[Query], scene: tuple[str, ...], weights: np.ndarray,
     total = np.zeros(len(index.names))
     for query in queries:
         total += standardise(catalog_evidence(query) @ weights)
-    return _ranking(list(candidates), total[_rows(index, candidates)] / max(len(queries), 1))
+    return _ranking(list(candidates), total[index.rows(candidates)] / max(len(queries), 1))
 
 
 def named(words: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:
     """Scene objects one of the words names, by a word of their name or an alias."""
     index = object_index()
     wanted = set(words)
-    return frozenset(name for name, row in zip(scene, _rows(index, scene)) if index.is_named(row, wanted))
+    return frozenset(name for name, row in zip(scene, index.rows(scene)) if index.is_named(row, wanted))
 
 
 def ruled_out(negated: tuple[str, ...], scene: tuple[str, ...]) -> frozenset[str]:

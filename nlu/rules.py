@@ -50,13 +50,18 @@ def _own_clause(token: Token) -> bool:
     return token.dep_ in CLAUSE_DEPS and any(c.dep_ in SUBJECT_DEPS and c.pos_ in NOUNS for c in token.children)
 
 
-def unable(verb: Token) -> bool:
+def _unable(verb: Token) -> bool:
     """Not being able to get at a thing ("can't find my phone", "couldn't reach the cup"): a verb
     that frames a request, under a modal of ability, with a plain object. "I can't keep my head
     up", "can't get it open" say what cannot be done with it, as before."""
     deps = {c.dep_ for c in verb.children}
     return (verb.lemma_.lower() in LIGHT_VERBS and "dobj" in deps and not deps & RESULT_DEPS
             and any(c.dep_ == "aux" and c.lemma_.lower() in ABILITY_MODALS for c in verb.children))
+
+
+def lacked(verb: Token | None) -> bool:
+    """"can't find", "couldn't reach": a verb of getting, negated under a modal of ability."""
+    return verb is not None and _unable(verb) and any(c.dep_ == "neg" for c in verb.children)
 
 
 def negated_tokens(doc: Doc) -> set[int]:
@@ -67,7 +72,7 @@ def negated_tokens(doc: Doc) -> set[int]:
             continue
         if token.lower_ == "no" and doc[token.i + 1].is_punct:
             continue  # "No, ..." answers the question; it negates nothing in the sentence
-        if token.dep_ == "neg" and unable(token.head):
+        if token.dep_ == "neg" and lacked(token.head):
             continue  # "I can't find my phone": the speaker lacks it, and asks for it
         if token.dep_ == "neg" and token.head.pos_ in {"VERB", "AUX"} and token.head.i > token.i:
             scopes = [c for c in token.head.children if c.dep_ in {"dobj", "attr", "xcomp", "acomp"}]

@@ -19,7 +19,7 @@ from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.references import antecedent, noun_form, recipient, references
-from nlu.rules import ITEM, TARGET, label, negated_tokens, unable
+from nlu.rules import ITEM, TARGET, label, lacked, negated_tokens
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
 MAX_ITEM_WORDS = 3
@@ -298,7 +298,7 @@ def _asked(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...
     fork please"); not a noun a content verb governs ("watch a film", "on this sofa" I'm freezing
     on) or one of the speaker's own ("finish my slides")."""
     return tuple(noun_form(t) for t in _nouns(doc, negated, users) if _asking(verb := _verb_above(t))
-                 and not _lacked(verb) and not any(c.dep_ == "poss" and c.pos_ == "PRON" for c in t.children))
+                 and not lacked(verb) and not any(c.dep_ == "poss" and c.pos_ == "PRON" for c in t.children))
 
 
 def _mentioned(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:
@@ -307,7 +307,7 @@ def _mentioned(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str,
     tea", "no idea where her phone went", "I can't find my phone")."""
     return tuple(noun_form(t) for t in _nouns(doc, negated, users)
                  if (verb := _verb_above(t)) is not None and verb.pos_ == "VERB"
-                 and (_objected(t, verb) and (not _asking(verb) or _lacked(verb)) or _subject_alone(t, verb)))
+                 and (_objected(t, verb) and (not _asking(verb) or lacked(verb)) or _subject_alone(t, verb)))
 
 
 def _nominal(token: Token) -> bool:
@@ -330,11 +330,6 @@ def _verb_above(token: Token) -> Token | None:
         if token.pos_ in {"VERB", "AUX"}:
             return token
     return None
-
-
-def _lacked(verb: Token | None) -> bool:
-    """"can't find", "couldn't reach": a verb of getting, negated under a modal of ability."""
-    return verb is not None and unable(verb) and any(c.dep_ == "neg" for c in verb.children)
 
 
 def _asking(verb: Token | None) -> bool:

@@ -309,9 +309,10 @@ class DialogueManager:
         # a part read alone may take "he" for a user the whole sentence says it is not ("my nephew ...")
         targets = (p.target if p.target in u.people else None for p in parts)
         recipients = list(accumulate(targets, lambda to, target: target or to, initial=self.session.speaker))[1:]
-        if sum(bool(named(p.item.words, self.table)) for p in parts) < 2 and len(set(recipients)) < 2:
+        several = len(set(recipients)) > 1
+        if sum(bool(named(p.item.words, self.table)) for p in parts) < 2 and not several:
             return ()  # no two objects named, for one person: nothing says it is two requests
-        plan, several = [], len(set(recipients)) > 1
+        plan = []
         for part, to in zip(parts, recipients):
             item = self._part_item(part, to, frozenset(d.item for d in plan), u.request_type, several)
             if item is not None:

@@ -89,7 +89,8 @@ def closest(word: str, vocabulary: Vocabulary) -> str | None:
     if not close or len(close) > 1 and close[1][1] == close[0][1]:
         return None  # nothing close, or two words equally close: no guess
     best = close[0][0]
-    rank, best_rank = word_vectors().frequency_rank(word), word_vectors().frequency_rank(best)
+    vectors = word_vectors()
+    rank, best_rank = vectors.frequency_rank(word), vectors.frequency_rank(best)
     if rank is not None and (best_rank is None or rank < RARER * best_rank):
         return None  # a word in its own right
     return best

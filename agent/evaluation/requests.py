@@ -115,7 +115,7 @@ def analyse(cases: list[EvalCase], words: WordModel | None = None,
         request = opening_request(u, case.speaker, case.scene, _pointed(case))
         candidates = tuple(n for n in case.scene if n not in request.rejected) or case.scene
         analyses.append(Analysis(case, u, request, candidates,
-                                 np.array([index.position(n) for n in candidates]),
+                                 np.array(index.rows(candidates)),
                                  catalog_evidence(query), baseline_scores(case.text, case.scene)))
         if progress:
             progress.advance(task)
