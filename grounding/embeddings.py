@@ -9,6 +9,7 @@ import io
 import json
 import os
 from collections import OrderedDict
+from concurrent.futures import Future, ThreadPoolExecutor
 from functools import lru_cache, partial
 from pathlib import Path
 
@@ -290,11 +291,45 @@ def _is_word(text: str) -> bool:
     return text.isalpha() and len(text) < 40
 
 
+_AHEAD = ThreadPoolExecutor(max_workers=1, thread_name_prefix="embed-ahead")
+_PENDING: dict[str, tuple[Future, int]] = {}
+
+
+def embed_ahead(texts: list[str]) -> None:
+    """Start embedding texts on a second thread, for `encode` to take up later: an evaluation
+    knows its sentences before it parses them, and torch's large products (which release the GIL)
+    then run beside spaCy's batched parse on the other core. (One turn's sentence gains nothing:
+    the two threads' small steps wait on the GIL and on each other's cache lines.)"""
+    for text in [t for t, (future, _) in _PENDING.items() if future.done()]:  # never asked for
+        _take_pending(text)
+    missing = _unknown(texts)
+    if missing:
+        future = _AHEAD.submit(sentence_model().encode, missing)  # the model loads on this thread
+        _PENDING.update((text, (future, i)) for i, text in enumerate(missing))
+
+
+def _unknown(texts: list[str]) -> list[str]:
+    """The texts neither cached nor on their way, once each."""
+    return [t for t in dict.fromkeys(texts)
+            if t not in _CACHE and t not in _PENDING and not (_is_word(t) and WORDS.get(t) is not None)]
+
+
+def _take_pending(text: str) -> np.ndarray | None:
+    future, i = _PENDING.pop(text, (None, 0))
+    if future is None:
+        return None
+    _CACHE[text] = vector = future.result()[i]
+    return vector
+
+
 def encode(texts: list[str]) -> np.ndarray:
-    """Unit-length MiniLM embeddings, one row per text; repeated texts come from a cache."""
+    """Unit-length MiniLM embeddings, one row per text; repeated texts come from a cache, and
+    texts embedded ahead are waited for."""
     found = {}
     for text in texts:
-        if text in _CACHE:
+        if (vector := _take_pending(text)) is not None:
+            found[text] = vector
+        elif text in _CACHE:
             _CACHE.move_to_end(text)  # least recently used goes first
             found[text] = _CACHE[text]
         elif _is_word(text) and (vector := WORDS.get(text)) is not None:
@@ -312,12 +347,14 @@ def encode(texts: list[str]) -> np.ndarray:
 
 def forget_sentences() -> None:
     """Empty the in-memory cache (benchmarks: every repeat meets its sentences afresh)."""
+    for future, _ in _PENDING.values():
+        future.result()
+    _PENDING.clear()
     _CACHE.clear()
 
 
 def prefetch(texts: list[str], batch: int = 256) -> None:
     """Embed many texts in large batches ahead of use (evaluation runs), filling the cache."""
-    missing = [t for t in dict.fromkeys(texts)
-               if t not in _CACHE and not (_is_word(t) and WORDS.get(t) is not None)]
+    missing = _unknown(texts)
     for start in range(0, len(missing), batch):
         encode(missing[start:start + batch])

@@ -18,7 +18,7 @@ from agent.dialogue.state import RequestState
 from agent.dialogue.world_view import layout_view, seen_layout
 from agent.evaluation.cases import EvalCase
 from grounding.attributes import WordModel
-from grounding.embeddings import prefetch
+from grounding.embeddings import embed_ahead, prefetch
 from grounding.fusion import Evidence
 from grounding.gesture import pointed
 from grounding.ground import GroundingModel, ground
@@ -99,6 +99,7 @@ def analyse(cases: list[EvalCase], words: WordModel | None = None,
     evidence computed, in large batches."""
     task = progress.add_task("understanding", total=len(cases)) if progress else None
     understood = []
+    embed_ahead([clean(case.text) for case in cases])  # on the other core, while the cases are parsed
     for start in range(0, len(cases), AHEAD_BATCH):
         batch = cases[start:start + AHEAD_BATCH]
         parse_ahead([clean(case.text) for case in batch])
