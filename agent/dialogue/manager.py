@@ -646,7 +646,13 @@ def opening_request(u: Understanding, speaker: str, scene: tuple[str, ...],
     less what it rules out ("not the fork"), for whom it names or the speaker."""
     pointing_only = pointed is not None and not u.item and u.kind is not Kind.COMMAND and u.deictic
     rejected = frozenset() if pointing_only else ruled_out(u.negated, scene)
-    # the classifier types requests only; a command that names one object here is a clear one ("pass the teddy bear")
-    names_one = u.request_type is None and len(named(u.item.words, scene) - rejected) == 1
+    # Clear, so that a confident object may be handed over unasked (issue 14 point 7), only when
+    # the words name one object here by its name or an alias ("pass the teddy bear") or describe
+    # it by its looks ("the red one"); the classifier's "clear" on words that do neither ("a gale,
+    # perfect for flying something") is no more than a guess at the object.
+    names_one = len(named(u.item.words, scene) - rejected) == 1
+    by_looks = bool(u.reference.words) and u.reference.head_kind in {"placeholder", "name"}
+    clear = u.request_type in {RequestType.CLEAR, None} and (names_one or by_looks and u.request_type is not None)
+    kind = RequestType.CLEAR if clear else None if u.request_type is RequestType.CLEAR else u.request_type
     return RequestState(queries=() if pointing_only else (query_of(u),), target=u.target or speaker,
-                        kind=RequestType.CLEAR if names_one else u.request_type, rejected=rejected, pointed=pointed)
+                        kind=kind, rejected=rejected, pointed=pointed)

@@ -76,7 +76,6 @@
 
 - name: speaker-is-furong
   scene: [cup, bottle, book, remote]
-  known_failure: the request-type model reads "watch" (a word of the clock's) as naming an object, so this vague request counts as clear and, its lead over 2.15 since the 2026-12-20 retraining, is handed over at once (the right object, to the right person) instead of proposed
   users: [host, Furong]
   speaker: Furong
   turns:
