@@ -121,6 +121,14 @@ def _tags(crf: CRF, rows: list[dict]) -> tuple[list[str], list[float]]:
     return list(tagger.tag()), [tagger.marginal(ITEM, i) for i in range(len(rows))]
 
 
+def _tagged(doc: Doc, users: frozenset[str], model) -> tuple[list[str], list[float], set[int]]:
+    """The tagger's tags of a parse (a negated word carries nothing), each token's probability of
+    being an item's, and the negated tokens."""
+    tags, item_probability = _tags(model.crf, sentence_features(doc, users, model.object_words))
+    negated = negated_tokens(doc)
+    return ["none" if i in negated else tag for i, tag in enumerate(tags)], item_probability, negated
+
+
 def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
     """A fitted DictVectorizer + multinomial LogisticRegression's class scores for one row, as
     its decision_function computes them: sklearn's per-call validation costs milliseconds a turn."""
@@ -161,7 +169,7 @@ def understand(text: str, users: tuple[str, ...] | list[str] = ("host", "Furong"
     doc = parse(text)
     u = _read(doc, text, users, speaker)
     u = replace(u, act=act_of(doc, acts, bool(u.item)) if acts is not None else Act.REQUEST,
-                parts=_parts(doc, users, speaker))
+                parts=_parts(doc, u, users, speaker))
     return _described(u, users, speaker, words)
 
 
@@ -172,16 +180,23 @@ def _read(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Understa
                    negative=any(t.lower_ in NEGATORS for t in doc), clause=_is_clause(doc))
 
 
-def _parts(doc: Doc, users: tuple[str, ...], speaker: str) -> tuple[Understanding, ...]:
+def _parts(doc: Doc, whole: Understanding, users: tuple[str, ...], speaker: str) -> tuple[Understanding, ...]:
     """The requests of a sentence that coordinates things or clauses ("the apple for me and the
     book for Furong", "I'm thirsty and Furong wants something to read", "hand me the cup then
-    give Furong the apple"): the spans between its commas, "and"s and "then"s, each read from the
-    one parse (no parse again)."""
+    give Furong the apple", "book for Furong, remote for me"): the spans between its commas,
+    "and"s and "then"s, each read from the one parse (no parse again). A span whose own reading
+    finds no item keeps the item words the tagger found in it in the whole sentence ("fork" of
+    "fork, spoon and bowl pls")."""
     deps = [t.dep_ for t in doc]
     subjects = deps.count("nsubj") + deps.count("nsubjpass")
     verbs_with_objects = sum(t.pos_ == "VERB" and any(c.dep_ == "dobj" for c in t.children) for t in doc)
+    model = nlu_model.load()
+    # clipped lists parse badly ("remote" as the root of "book for Furong, remote for me"), but
+    # two object words between separators say as much as two conjuncts
+    listed = any(t.text == "," or t.lower_ in PART_FILLERS for t in doc) and len(
+        {w for w in whole.item.lemmas if w in model.object_words}) > 1
     if (deps.count("ROOT") < 2 and subjects < 2 and verbs_with_objects < 2 and "conj" not in deps
-            and "appos" not in deps):
+            and "appos" not in deps and not listed):
         return ()
     spans, start = [], 0
     for token in doc:
@@ -193,8 +208,25 @@ def _parts(doc: Doc, users: tuple[str, ...], speaker: str) -> tuple[Understandin
     spans = [span for span in spans + [doc[start:]] if any(t.is_alpha for t in span)]
     if len(spans) < 2:
         return ()
-    return tuple(_described(_read(_alone(span), span.text, users, speaker), users, speaker, None)
+    tags, item_probability, negated = _tagged(doc, frozenset(u.lower() for u in users), model)
+    return tuple(_described(_part(span, tags, item_probability, negated, users, speaker), users, speaker, None)
                  for span in spans)
+
+
+def _part(span: Span, tags: list[str], item_probability: list[float], negated: set[int],
+          users: tuple[str, ...], speaker: str) -> Understanding:
+    """One span read alone, with the whole sentence's item words in it when alone it has none,
+    else its object words ("fork" of "fork,spoon and bowl", which the tagger missed in both)."""
+    alone = _alone(span)
+    part = _read(alone, span.text, users, speaker)
+    if part.item or part.kind not in {Kind.UNKNOWN, Kind.REQUEST}:
+        return part
+    tags, probability = tags[span.start:span.end], item_probability[span.start:span.end]
+    object_words = nlu_model.load().object_words
+    item = _item_words(alone, tags, probability) or _item_words(alone, [
+        ITEM if t.lemma_.lower() in object_words and t.i + span.start not in negated else tag
+        for t, tag in zip(alone, tags)], probability)
+    return replace(part, kind=Kind.REQUEST, item=item, reason="") if item else part
 
 
 def _alone(span: Span) -> Doc:
@@ -237,10 +269,7 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
     if _looks_unknown(doc, model, users):
         return _unknown(text, "I only understand English, and I don't know those words")
     user_set = frozenset(u.lower() for u in users)
-    rows = sentence_features(doc, user_set, model.object_words)
-    tags, item_probability = _tags(model.crf, rows)
-    negated = negated_tokens(doc)
-    tags = ["none" if i in negated else tag for i, tag in enumerate(tags)]
+    tags, item_probability, negated = _tagged(doc, user_set, model)
 
     bag = nlu_model.bag_of_words(doc)
     scores = _class_scores(model.intent, bag)

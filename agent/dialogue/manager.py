@@ -309,7 +309,7 @@ class DialogueManager:
         # a part read alone may take "he" for a user the whole sentence says it is not ("my nephew ...")
         targets = (p.target if p.target in u.people else None for p in parts)
         recipients = list(accumulate(targets, lambda to, target: target or to, initial=self.session.speaker))[1:]
-        several = len(set(recipients)) > 1
+        several = len({to for part, to in zip(parts, recipients) if part.item}) > 1  # not "oh" of "oh, and Furong..."
         if sum(bool(named(p.item.words, self.table)) for p in parts) < 2 and not several:
             return ()  # no two objects named, for one person: nothing says it is two requests
         plan = []
