@@ -351,7 +351,20 @@ class DialogueManager:
         if u.kind in {Kind.NO, Kind.OTHER_ONE}:
             return Decided(Decision(Action.CANCEL), request, closed_rr=0.0)
         items = named(u.item.words, self.table)
-        if u.kind not in {Kind.NO_INFO, Kind.REQUEST} or len(items) != 1:
+        if u.kind not in {Kind.NO_INFO, Kind.REQUEST}:
+            return None
+        planned = {d.item: d.to for d in request.plan}
+        if len(items) == 1 and u.target is not None and planned.get(next(iter(items)), u.target) != u.target:
+            # "no, the cake should go to Furong": the part changes hands
+            item = next(iter(items))
+            return self._propose_plan(request, tuple(Delivery(item, u.target) if d.item == item else d
+                                                     for d in request.plan))
+        kept, new = items & planned.keys(), items - planned.keys()
+        if len(kept) == 1 and len(new) == 1:  # "swap the cup for the bowl": one planned, one not
+            (old_item,), (new_item,) = kept, new
+            return self._propose_plan(request, tuple(Delivery(new_item, d.to) if d.item == old_item else d
+                                                     for d in request.plan))
+        if len(items) != 1:
             return None
         item, out = next(iter(items)), ruled_out(u.negated, request.offered)  # "not the spoon, the fork"
         to = u.target or next((d.to for d in request.plan if d.item in out), self.session.speaker)
