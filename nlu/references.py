@@ -33,6 +33,7 @@ POINTING = frozenset({"it", "this", "that", "these", "those"})
 MAX_RELATION_WORDS = 5
 CLAUSE_POS = {"AUX", "PRON", "CCONJ", "SCONJ"}  # and infinitives: "something to eat with"
 PERSON_LEXFILE = "18"  # WordNet's noun.person: "daughter", "friend", "neighbour", "mum"
+ANIMAL_OR_BODY_LEXFILES = frozenset({"05", "08"})  # noun.animal ("bunny"), noun.body ("mouth")
 MENTION_DEPS = {"nsubj", "nsubjpass", "dobj", "pobj", "dative", "poss", "appos", "conj"}  # arguments, not "Hand"
 
 
@@ -232,6 +233,18 @@ def _third_person(token: Token, users: frozenset[str]) -> bool:
     if token.dep_ not in MENTION_DEPS or _is_person(token, users) or _names_object(token):
         return False  # a user, a pronoun, the robot ("Robot, give her ...") or an object
     return token.pos_ == "PROPN" or token.pos_ == "NOUN" and _person_noun(token.lemma_.lower())
+
+
+def owns_someone(token: Token, users: tuple[str, ...]) -> bool:
+    """A user named as the one a person not at the table belongs to: "Furong's sister", "a friend
+    of Furong's". A pet or a body part ("Furong's bunny", "Furong's mouth") is the user's own
+    need, so the word's first sense must be a person's (WordNet lists senses by frequency)."""
+    owned = token.head if token.dep_ == "poss" else token.head.head if (
+        token.dep_ == "pobj" and token.head.lower_ == "of") else None
+    if owned is None or not _third_person(owned, frozenset(u.lower() for u in users)):
+        return False
+    lexfiles = {s.lexfile for s in wordnet().synsets(owned.lemma_.lower())}
+    return owned.pos_ == "PROPN" or PERSON_LEXFILE in lexfiles and not lexfiles & ANIMAL_OR_BODY_LEXFILES
 
 
 def antecedent(pronoun: Token, users: tuple[str, ...], speaker: str) -> str | None:

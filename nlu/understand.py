@@ -18,7 +18,7 @@ from nlu.acts import ActModel, act_of
 from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
-from nlu.references import antecedent, noun_form, recipient, references
+from nlu.references import antecedent, noun_form, owns_someone, recipient, references
 from nlu.rules import ITEM, TARGET, label, lacked, negated_tokens
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
@@ -139,16 +139,35 @@ def _class_scores(pipeline: Pipeline, row: dict[str, float]) -> np.ndarray:
     return classifier.coef_[:, columns] @ np.array([value for _, value in known]) + classifier.intercept_
 
 
-def _people(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> tuple[str, ...]:
-    """Everyone the words name as a recipient, in order; "she" / "him" is whom the sentence
-    mentioned before it."""
-    people = [antecedent(doc[i], users, speaker) if doc[i].lower_ in OTHER_PERSON_WORDS
-              else resolve_person(doc[i].text, users, speaker) for i, tag in enumerate(tags) if tag == TARGET]
-    return tuple(p for p in people if p is not None)
+def _recipients(doc: Doc, tags: list[str], users: tuple[str, ...], speaker: str) -> list[tuple[Token, str]]:
+    """Each word that names a recipient, with whom it names: "she" / "him" is whom the sentence
+    mentioned before it; a user who owns someone else ("Furong's sister", "a friend of Furong's")
+    only says whose they are."""
+    named = [(doc[i], antecedent(doc[i], users, speaker) if doc[i].lower_ in OTHER_PERSON_WORDS
+              else resolve_person(doc[i].text, users, speaker))
+             for i, tag in enumerate(tags) if tag == TARGET and not owns_someone(doc[i], users)]
+    return [(token, person) for token, person in named if person is not None]
 
 
-def _target(people: tuple[str, ...], speaker: str) -> str | None:
-    """The delivery person: a named or third person wins over "I" ("I want Furong to have it")."""
+def _given_to(token: Token) -> bool:
+    """The person a verb gives to: its dative, or the first of two objects ("pass me the remote",
+    which the parser may read as two direct objects)."""
+    return token.dep_ == "dative" or token.dep_ == "dobj" and any(
+        c.dep_ == "dobj" and c.i > token.i for c in token.head.children)
+
+
+def _people(recipients: list[tuple[Token, str]]) -> tuple[str, ...]:
+    return tuple(person for _, person in recipients)
+
+
+def _target(recipients: list[tuple[Token, str]], speaker: str) -> str | None:
+    """The delivery person: the one a verb of giving is for ("Furong reckons I watch too much
+    telly, but pass me the remote"), else a named or third person wins over "I" ("I want Furong
+    to have it")."""
+    given = {person for token, person in recipients if _given_to(token)}
+    if len(given) == 1:
+        return given.pop()
+    people = _people(recipients)
     others = [p for p in people if p != speaker]
     return others[-1] if others else (people[0] if people else None)
 
@@ -282,8 +301,8 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
         rules = label(doc, user_set).labels
         tags = [ITEM if rule == ITEM and tag != TARGET else tag for tag, rule in zip(tags, rules)]
         item = _item_words(doc, tags, item_probability)
-    people = _people(doc, tags, users, speaker)
-    target = _target(people, speaker)
+    recipients = _recipients(doc, tags, users, speaker)
+    people, target = _people(recipients), _target(recipients, speaker)
     # a fragment naming a thing ("the cup") or a person ("those to Furong instead?") is a request
     if confidence < MIN_INTENT_CONFIDENCE:
         if not item and target is None:
