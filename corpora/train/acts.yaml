@@ -579,6 +579,9 @@ ask_where:
   - which side of the table has the mug?
   - where is the frisbee now?
   - where's the toothbrush gone?
+  - would you tell me where the scissors are?
+  - can you show me where the book is, please?
+  - could you let me know where the remote is?
 
 ask_people:
   - who is around the table?
@@ -641,6 +644,10 @@ ask_people:
   - who else is around?
   - is anybody else with me?
   - who do we have at the table?
+  - who else is sitting at the table?
+  - who's here besides me?
+  - can you name everybody at the table?
+  - who are the others here?
 
 ask_history:
   - what did I receive from you?
@@ -731,6 +738,21 @@ ask_history:
   - did you do anything just now?
   - what did you just hand over?
   - I missed that, who got what?
+  - go through what you've given out so far
+  - list everything you handed over
+  - walk me through what you did
+  - give me a rundown of who got what
+  - recap what you've handed out
+  - so in the end what did each person get?
+  - what did the two of us end up with?
+  - did anything come my way?
+  - sorry, what did you just do there?
+  - I wasn't paying attention, what just happened?
+  - say again what you did?
+  - what did you do a moment ago?
+  - what have you passed me today?
+  - could you repeat what you just did?
+  - and Furong, did she get something?
 
 undo:
   - oh no, that was wrong, put it back
@@ -833,6 +855,16 @@ undo:
   - could you set it back on the table?
   - hmm, put that one back on the table
   - that's not right, put it back
+  - hang on, I don't need that after all, put it down again
+  - have it back, I changed my mind
+  - you can take the spoon off me again
+  - take this off my hands and put it back
+  - on reflection I don't need it, return it please
+  - grab it back from me, would you
+  - could you have this back for a moment
+  - take the fork back from me for now
+  - I no longer need it, put it where it was
+  - it's not needed after all, back on the table please
 
 decline:
   - no thanks, I'm fine for now
@@ -920,6 +952,13 @@ decline:
   - no, on second thought
   - no, I'm covered
   - I'll sit this one out
+  - nah, I'm not in the mood for anything
+  - don't bother, I'm alright
+  - none of those, thanks, I'm okay
+  - I don't fancy any of it right now
+  - not feeling like it anymore, leave it
+  - no, none of them, thanks
+  - nah, I've gone off the idea
 
 out_of_scope:
   - could you mop the bathroom floor tomorrow?
@@ -1050,6 +1089,14 @@ out_of_scope:
   - go to the pharmacy and get my pills
   - can you walk?
   - do a backflip
+  - could you order me a taxi home?
+  - can you reserve a table at a restaurant for me?
+  - would you do the ironing for me later?
+  - please vacuum the living room
+  - can you buy me a plane ticket?
+  - could you wash the car tomorrow?
+  - would you mind cooking dinner tonight?
+  - can you schedule a dentist appointment?
 
 # Contrast: these ARE requests (or feedback) and go on as today.
 request:
@@ -1233,3 +1280,8 @@ request:
   - rather the book, actually
   - actually I'd sooner have a drink
   - I'd rather play with something
+  - no wait, what I need is food, I'm starving
+  - not that, I'm really hungry now
+  - no, my stomach is rumbling
+  - nah, I'm peckish rather than thirsty
+  - no, I'm getting hungry, something to eat instead
