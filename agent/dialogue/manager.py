@@ -443,8 +443,14 @@ class DialogueManager:
         over) or, for a request by name, a thing the catalog does not have ("a knife")."""
         words, world = u.item.words, self.session.world
         said = tuple(w.strip(",.!?'").lower() for w in u.text.split())  # "scissors", whose lemma is "scissor"
-        if not words or named(words + said, world.table) or u.request_type is RequestType.FEELING:
-            return None  # a feeling names things in passing ("so many books to carry")
+        if not words or named(words + said, world.table):
+            return None
+        # a thing asked for that nothing here is, by name or kind ("hand me a towel, I spilled
+        # water", "I need a sun hat, it's blazing")
+        asked = next((Missing(next((w for w in said if w.startswith(noun)), noun))  # "chopsticks" as said
+                      for noun in u.asked if spelling.other_thing((noun,), noun, world.table)), None)
+        if asked is not None or u.request_type is RequestType.FEELING:
+            return asked  # a feeling names other things in passing ("so many books to carry")
         # the things the words name, not what they do ("watch a film" names no watch)
         hits = named(tuple(w for w in words if w != u.item.verb) + u.asked, self.catalog.names)
         elsewhere = [name for name in self.catalog.names if name in hits]
@@ -459,10 +465,7 @@ class DialogueManager:
                    and not spelling.names_no_thing(head))  # not "a sugar fix"
         asked_where = u.act is Act.ASK_WHERE and u.reference.head_kind == "noun"  # "where are my glasses?"
         other = u.request_type is RequestType.CLEAR and spelling.other_thing(words, head, world.table)  # "a hammer"
-        if head and head.isalpha() and (unheard or asked_where or other):
-            return Missing(head)
-        # a thing asked for that nothing here is, by name or kind ("bring me a blanket, I'm freezing")
-        return next((Missing(noun) for noun in u.asked if spelling.other_thing((noun,), noun, world.table)), None)
+        return Missing(head) if head and head.isalpha() and (unheard or asked_where or other) else None
 
     def _says_use(self, u: Understanding, missing: Missing) -> bool:
         """Whether the words say more than the missing object's name ("some work done on a

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from agent.dialogue.decision import Action, Answer, Decision, Facet, Missing, Outcome, Refusal
 from agent.dialogue.state import RequestState
+from grounding.wordnet import wordnet
 from nlu import Understanding
 from nlu.understanding import Act
 from sim.program import Op
@@ -52,7 +53,12 @@ def reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker
 def not_here(missing: Missing, speaker: str) -> str:
     if missing.holder is not None:
         return f"There is no {missing.words} on the table: I gave it to {person(missing.holder, speaker)}."
-    return f"There is no {missing.words} on the table."
+    return f"There {'are' if _plural(missing.words) else 'is'} no {missing.words} on the table."
+
+
+def _plural(word: str) -> bool:
+    """"glasses", "chopsticks": a noun WordNet has without its plural ending ("bus" has none)."""
+    return word.endswith("s") and any(len(word) > n + 2 and wordnet().lemma(word[:-n]) for n in (1, 2))
 
 
 def _reply(decision: Decision, u: Understanding, outcome: Outcome | None, speaker: str,

@@ -130,16 +130,17 @@ def kinds_of(word: str, names: tuple[str, ...]) -> tuple[str, ...]:
 
 def other_thing(words: tuple[str, ...], head: str | None, names: tuple[str, ...]) -> bool:
     """Whether the words ask for a thing the catalog has nothing of ("a hammer", "a pillow"): the
-    head's usual sense is a thing one can hold, and no word names a catalog object, a kind some
-    catalog object is ("veg"), or is said in what the catalog knows of the objects `names` ("a
-    drink" is what a bottle is for)."""
+    head's usual sense is a thing one can hold and is not said in what the catalog knows of the
+    objects `names` ("a drink" is what a bottle is for), and no word names a catalog object or a
+    kind some catalog object is ("veg"). The other words may be said there: "reading" of "my
+    reading glasses" is what a book is for, and the glasses are still not here."""
     if head is None or not _first_is_thing(head):
         return False
     labels, _, _ = _catalog_words()
     catalog = load_catalog()
     knowledge = {w.strip(".,'").lower() for name in names for item in (catalog.item(name),)
                  for phrase in (*item.uses, *item.needs, item.description, *item.hypernyms) for w in phrase.split()}
-    return not any(w in labels or w in knowledge or kinds_of(w, catalog.names) for w in words)
+    return head not in knowledge and not any(w in labels or kinds_of(w, catalog.names) for w in words)
 
 
 def _first_is_thing(word: str) -> bool:
