@@ -642,7 +642,18 @@ def next_move(policy: Policy, ranking: Ranking, request: RequestState) -> Move:
     """The policy's move on a request's ranking, given what the dialogue has asked so far."""
     return policy.move(ranking, may_choose=not request.asked_choice, may_ask=not request.asked_open,
                        pointed=request.pointed is not None, described=bool(request.queries),
-                       may_hand_over=may_hand_over(request), kind=request.kind)
+                       may_hand_over=may_hand_over(request), kind=request.kind,
+                       of_named_kind=of_named_kind(request, ranking.items))
+
+
+def of_named_kind(request: RequestState, items: tuple[str, ...]) -> frozenset[str]:
+    """The objects of `items` that are of the kind the request says it wants ("any fruit?", "a
+    furry pet", "cutlery"), in the word's usual sense by WordNet; a kind that covers them all
+    ("a thing") narrows nothing, nor does the name of an object ("raining cats and dogs")."""
+    kinds = [frozenset(spelling.kinds_of(head, items, usual=True)) for q in request.queries
+             if (head := q.reference.head) is not None and q.reference.head_kind == "name"
+             and not named(tuple(head.split()), items)]
+    return frozenset().union(*(k for k in kinds if len(k) < len(items)))
 
 
 def may_hand_over(request: RequestState) -> bool:

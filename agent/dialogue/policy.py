@@ -105,12 +105,13 @@ class Policy:
 
     def move(self, ranking: Ranking, may_choose: bool = True, may_ask: bool = True,
              pointed: bool = False, described: bool = True, may_hand_over: bool = False,
-             kind: RequestType | None = None) -> Move:
+             kind: RequestType | None = None, of_named_kind: frozenset[str] = frozenset()) -> Move:
         """The decision a ranking calls for. `may_choose` / `may_ask`: no choice / open question
         was asked yet; `pointed`: a pointing gesture says what the person means, so "nothing
         fits" does not apply; `described`: words said what is wanted (not "give me this" alone);
         `may_hand_over`: nothing was put forward yet, so a confident object (for a request of
-        type `kind`) may be handed over."""
+        type `kind`) may be handed over; `of_named_kind`: the objects here of a kind the words
+        name ("any fruit?"), to which the candidate set narrows when some of them are in it."""
         if not ranking.items:
             return Move(Action.GIVE_UP, ())
         if pointed and not described:  # the set's width is calibrated on words, and none were said
@@ -118,6 +119,7 @@ class Policy:
         if not pointed and ranking.salience < self.nothing_fits_below:
             return Move(Action.NOTHING_FITS, ranking.items[:1])
         candidates = self.candidates(ranking)
+        candidates = tuple(item for item in candidates if item in of_named_kind) or candidates
         if len(candidates) == 1:
             confident = may_hand_over and self.confident(ranking, candidates[0], kind)
             return Move(Action.HAND_OVER if confident else Action.PROPOSE, candidates)

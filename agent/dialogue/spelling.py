@@ -115,14 +115,16 @@ def _kinds(name: str) -> frozenset[int]:
     return frozenset(found)
 
 
-def _senses(word: str) -> frozenset[int]:
-    return frozenset(s.offset for s in wordnet().synsets(word) if s.physical)
+def _senses(word: str, usual: bool = False) -> frozenset[int]:
+    things = [s.offset for s in wordnet().synsets(word) if s.physical]
+    return frozenset(things[:1] if usual else things)
 
 
-def kinds_of(word: str, names: tuple[str, ...]) -> tuple[str, ...]:
+def kinds_of(word: str, names: tuple[str, ...], usual: bool = False) -> tuple[str, ...]:
     """The objects (by catalog name, with their aliases) that are a kind of what the word names:
-    "veg" names the carrot, "fruit" the banana; a word for no thing names none."""
-    senses = _senses(word)
+    "veg" names the carrot, "fruit" the banana; a word for no thing names none. `usual`: in the
+    word's most frequent sense of a thing only (a "toy" is no toy dog)."""
+    senses = _senses(word, usual)
     catalog = load_catalog()
     return tuple(name for name in names if senses and any(
         senses & _kinds(label) for label in (name, *catalog.item(name).aliases)))
