@@ -33,7 +33,8 @@ POINTING = frozenset({"it", "this", "that", "these", "those"})
 MAX_RELATION_WORDS = 5
 CLAUSE_POS = {"AUX", "PRON", "CCONJ", "SCONJ"}  # and infinitives: "something to eat with"
 PERSON_LEXFILE = "18"  # WordNet's noun.person: "daughter", "friend", "neighbour", "mum"
-ANIMAL_OR_BODY_LEXFILES = frozenset({"05", "08"})  # noun.animal ("bunny"), noun.body ("mouth")
+BODY_LEXFILES = frozenset({"08"})  # noun.body: "throat", "hands", "mouth"
+ANIMAL_OR_BODY_LEXFILES = BODY_LEXFILES | {"05"}  # and noun.animal ("bunny")
 MENTION_DEPS = {"nsubj", "nsubjpass", "dobj", "pobj", "dative", "poss", "appos", "conj"}  # arguments, not "Hand"
 
 
@@ -245,6 +246,19 @@ def owns_someone(token: Token, users: tuple[str, ...]) -> bool:
         return False
     lexfiles = {s.lexfile for s in wordnet().synsets(owned.lemma_.lower())}
     return owned.pos_ == "PROPN" or PERSON_LEXFILE in lexfiles and not lexfiles & ANIMAL_OR_BODY_LEXFILES
+
+
+def body_owner(doc: Doc, users: tuple[str, ...], speaker: str) -> str | None:
+    """Whose body the sentence says is in need ("now my throat is dry", "Furong's hands are
+    freezing"): the one possessor of a body part, by WordNet's usual sense of the noun."""
+    owners = set()
+    for token in doc:
+        senses = wordnet().synsets(token.lemma_.lower()) if token.pos_ == "NOUN" else ()
+        if senses and senses[0].lexfile in BODY_LEXFILES:
+            owners |= {antecedent(c, users, speaker) if c.lower_ in OTHER_PERSON_WORDS
+                       else resolve_person(c.text, users, speaker) for c in token.children if c.dep_ == "poss"}
+    owners.discard(None)
+    return owners.pop() if len(owners) == 1 else None
 
 
 def antecedent(pronoun: Token, users: tuple[str, ...], speaker: str) -> str | None:

@@ -18,7 +18,7 @@ from nlu.acts import ActModel, act_of
 from nlu.features import sentence_features
 from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
-from nlu.references import antecedent, noun_form, owns_someone, recipient, references
+from nlu.references import antecedent, body_owner, noun_form, owns_someone, recipient, references
 from nlu.rules import ITEM, TARGET, label, lacked, negated_tokens
 from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Understanding
 
@@ -160,13 +160,16 @@ def _people(recipients: list[tuple[Token, str]]) -> tuple[str, ...]:
     return tuple(person for _, person in recipients)
 
 
-def _target(recipients: list[tuple[Token, str]], speaker: str) -> str | None:
+def _target(recipients: list[tuple[Token, str]], speaker: str, in_need: str | None) -> str | None:
     """The delivery person: the one a verb of giving is for ("Furong reckons I watch too much
-    telly, but pass me the remote"), else a named or third person wins over "I" ("I want Furong
-    to have it")."""
+    telly, but pass me the remote"), else the one whose body is `in_need` ("Furong told such a
+    long story that now my throat is dry"), else a named or third person wins over "I" ("I want
+    Furong to have it")."""
     given = {person for token, person in recipients if _given_to(token)}
     if len(given) == 1:
         return given.pop()
+    if in_need is not None and recipients:
+        return in_need
     people = _people(recipients)
     others = [p for p in people if p != speaker]
     return others[-1] if others else (people[0] if people else None)
@@ -302,7 +305,7 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
         tags = [ITEM if rule == ITEM and tag != TARGET else tag for tag, rule in zip(tags, rules)]
         item = _item_words(doc, tags, item_probability)
     recipients = _recipients(doc, tags, users, speaker)
-    people, target = _people(recipients), _target(recipients, speaker)
+    people, target = _people(recipients), _target(recipients, speaker, body_owner(doc, users, speaker))
     # a fragment naming a thing ("the cup") or a person ("those to Furong instead?") is a request
     if confidence < MIN_INTENT_CONFIDENCE:
         if not item and target is None:
