@@ -315,6 +315,8 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
                           if doc[i].lower_ not in PLACEHOLDERS)  # "not that" names nothing
 
     command = None
+    if intent.startswith("command:") and _claimed(doc):
+        intent = "request"
     if intent.startswith("command:"):
         kind, command = Kind.COMMAND, Command(intent.split(":", 1)[1])
     else:
@@ -334,6 +336,13 @@ def _understood(doc: Doc, text: str, users: tuple[str, ...], speaker: str) -> Un
                          negated=negated_words, command=command, confidence=confidence,
                          asked=_asked(doc, negated, user_set), mentioned=_mentioned(doc, negated, user_set),
                          people=people)
+
+
+def _claimed(doc: Doc) -> bool:
+    """A command's words said of the speaker, who claims the object ("I'll take the teddy bear",
+    "we'll grab the cups"): the robot is told what to do in the imperative, or as "you"."""
+    return any(t.dep_ == "ROOT" and any(c.dep_ == "dobj" for c in t.children)
+               and any(c.dep_ == "nsubj" and c.lower_ in {"i", "we"} for c in t.children) for t in doc)
 
 
 def _nouns(doc: Doc, negated: set[int], users: frozenset[str]) -> list[Token]:
