@@ -248,13 +248,18 @@ def owns_someone(token: Token, users: tuple[str, ...]) -> bool:
     return owned.pos_ == "PROPN" or PERSON_LEXFILE in lexfiles and not lexfiles & ANIMAL_OR_BODY_LEXFILES
 
 
+@lru_cache(maxsize=4096)
+def _body_part(lemma: str) -> bool:
+    senses = wordnet().synsets(lemma)
+    return bool(senses) and senses[0].lexfile in BODY_LEXFILES
+
+
 def body_owner(doc: Doc, users: tuple[str, ...], speaker: str) -> str | None:
     """Whose body the sentence says is in need ("now my throat is dry", "Furong's hands are
     freezing"): the one possessor of a body part, by WordNet's usual sense of the noun."""
     owners = set()
     for token in doc:
-        senses = wordnet().synsets(token.lemma_.lower()) if token.pos_ == "NOUN" else ()
-        if senses and senses[0].lexfile in BODY_LEXFILES:
+        if token.pos_ == "NOUN" and _body_part(token.lemma_.lower()):
             owners |= {antecedent(c, users, speaker) if c.lower_ in OTHER_PERSON_WORDS
                        else resolve_person(c.text, users, speaker) for c in token.children if c.dep_ == "poss"}
     owners.discard(None)

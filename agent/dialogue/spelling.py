@@ -115,6 +115,7 @@ def _kinds(name: str) -> frozenset[int]:
     return frozenset(found)
 
 
+@lru_cache(maxsize=4096)
 def _senses(word: str, usual: bool = False) -> frozenset[int]:
     things = [s.offset for s in wordnet().synsets(word) if s.physical]
     return frozenset(things[:1] if usual else things)
