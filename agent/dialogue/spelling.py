@@ -143,7 +143,7 @@ def other_thing(words: tuple[str, ...], head: str | None, names: tuple[str, ...]
     catalog = load_catalog()
     knowledge = {w.strip(".,'").lower() for name in names for item in (catalog.item(name),)
                  for phrase in (*item.uses, *item.needs, item.description, *item.hypernyms) for w in phrase.split()}
-    return head not in knowledge and not any(w in labels or kinds_of(w, catalog.names) for w in words)
+    return head not in knowledge and not any(w in labels or kinds_of(w, catalog.names, usual=True) for w in words)
 
 
 def _first_is_thing(word: str) -> bool:
