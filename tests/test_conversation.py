@@ -232,6 +232,16 @@ def test_an_object_that_is_not_on_the_table_is_named():
     assert turn.decision.missing is not None and "no banana on the table" in turn.reply
 
 
+@pytest.mark.parametrize("text, item", [("banan for me pls", "banana"), ("I need the umbrela, it's pouring", "umbrella")])
+def test_a_misspelt_object_word_the_tagger_cannot_read_is_read_corrected(text, item):
+    assert _manager(("banana", "umbrella", "book")).turn(text).decision.item == item
+
+
+def test_plural_missing_things_are_said_in_the_plural():
+    turn = _manager(("fork", "book", "cup")).turn("do you have chopsticks? my noodles are getting cold")
+    assert "There are no chopsticks on the table" in turn.reply
+
+
 def test_an_object_on_the_table_is_not_missing_whatever_its_lemma():
     turn = _manager(("scissors", "apple", "book")).turn("could you hand me the scissors?")
     assert turn.decision.missing is None and turn.decision.item == "scissors"

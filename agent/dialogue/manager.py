@@ -114,8 +114,7 @@ class DialogueManager:
         """One utterance, with the pointing gesture that came with it, if any."""
         started = time.perf_counter()
         session = self.session
-        understanding = spelling.corrected(
-            understand(text, session.users, session.speaker, self.grounding.words, self.acts), self.vocabulary)
+        understanding = self._understand(text)
         evidence = self.pointed_evidence(gesture) if gesture is not None else None
         spot = gesture.table_spot() if gesture is not None else None  # "put it down there"
         decided = self._decide(understanding, session.request, evidence, spot)
@@ -135,6 +134,19 @@ class DialogueManager:
         if session.log is not None:
             session.log.append_turn(turn, time.perf_counter() - started, session.mrr)
         return turn
+
+    def _understand(self, text: str) -> Understanding:
+        """What the utterance says, its misspelt object words read as the words they are closest
+        to; when the tagger finds nothing wanted, the text with them corrected is read instead
+        ("banan for me pls": an unknown word is no item to the tagger)."""
+        session = self.session
+        u = spelling.corrected(understand(text, session.users, session.speaker, self.grounding.words, self.acts),
+                               self.vocabulary)
+        if u.item or (fixed := spelling.corrected_text(u.text, self.vocabulary)) == u.text:
+            return u
+        again = spelling.corrected(understand(fixed, session.users, session.speaker, self.grounding.words, self.acts),
+                                   self.vocabulary)
+        return again if again.item and again.act is Act.REQUEST else u
 
     def reset(self) -> None:
         self.session.request = None

@@ -11,6 +11,7 @@ is no misspelt "glass"). Only unknown item words are looked up, in a few hundred
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 from functools import lru_cache
 
@@ -78,6 +79,12 @@ def corrected(u: Understanding, vocabulary: Vocabulary) -> Understanding:
                                    head=fixes.get(item.head, item.head)),
                    asked=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.asked),
                    mentioned=tuple(fixes.get(w, typed_fixes.get(w, w)) for w in u.mentioned))
+
+
+def corrected_text(text: str, vocabulary: Vocabulary) -> str:
+    """The text with each misspelt object word written as the word it is closest to ("banan for
+    me pls" -> "banana for me pls"), for a sentence the tagger found nothing wanted in."""
+    return re.sub(r"[A-Za-z]+", lambda m: closest(m.group().lower(), vocabulary) or m.group(), text)
 
 
 def closest(word: str, vocabulary: Vocabulary) -> str | None:
