@@ -27,7 +27,7 @@ from nlu.understanding import Act, Kind
 PROJECT = Path(__file__).resolve().parent.parent
 SUITE = PROJECT / "corpora" / "dialogues" / "conversation.yaml"
 HELD_OUT = PROJECT / "corpora" / "held_out" / "conversation.yaml"
-UNTUNED = PROJECT / "corpora" / "held_out" / "conversation_f.yaml"   # the newest set: never tuned on
+UNTUNED = PROJECT / "corpora" / "held_out" / "conversation_g.yaml"   # the newest set: never tuned on
 HELD_OUT_SETS = sorted((PROJECT / "corpora" / "held_out").glob("conversation*.yaml"))
 
 
@@ -117,7 +117,7 @@ def test_the_conversation_suite_covers_the_points():
 
 def test_the_held_out_sets_read():
     assert len(load_file(HELD_OUT)) == 37
-    assert len(HELD_OUT_SETS) == 6
+    assert len(HELD_OUT_SETS) == 7
     untuned = load_file(UNTUNED)
     assert len(untuned) >= 60 and sum(len(d.turns) for d in untuned) >= 100
     assert {d.name.split("-")[0] for d in untuned} == {f"p{n}" for n in range(1, 8)}
