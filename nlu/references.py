@@ -33,8 +33,8 @@ POINTING = frozenset({"it", "this", "that", "these", "those"})
 MAX_RELATION_WORDS = 5
 CLAUSE_POS = {"AUX", "PRON", "CCONJ", "SCONJ"}  # and infinitives: "something to eat with"
 PERSON_LEXFILE = "18"  # WordNet's noun.person: "daughter", "friend", "neighbour", "mum"
-BODY_LEXFILES = frozenset({"08"})  # noun.body: "throat", "hands", "mouth"
-ANIMAL_OR_BODY_LEXFILES = BODY_LEXFILES | {"05"}  # and noun.animal ("bunny")
+BODY_LEXFILE = "08"  # noun.body: "throat", "hands", "mouth"
+ANIMAL_OR_BODY_LEXFILES = frozenset({BODY_LEXFILE, "05"})  # and noun.animal ("bunny")
 MENTION_DEPS = {"nsubj", "nsubjpass", "dobj", "pobj", "dative", "poss", "appos", "conj"}  # arguments, not "Hand"
 
 
@@ -224,8 +224,13 @@ def _own_plural(plural: str, singular: str) -> bool:
 
 
 @lru_cache(maxsize=4096)
+def _lexfiles(lemma: str) -> tuple[str, ...]:
+    """WordNet's lexicographer file of each noun sense of the word, most frequent first."""
+    return tuple(s.lexfile for s in wordnet().synsets(lemma))
+
+
 def _person_noun(lemma: str) -> bool:
-    return any(s.lexfile == PERSON_LEXFILE for s in wordnet().synsets(lemma))
+    return PERSON_LEXFILE in _lexfiles(lemma)
 
 
 def _third_person(token: Token, users: frozenset[str]) -> bool:
@@ -239,19 +244,13 @@ def _third_person(token: Token, users: frozenset[str]) -> bool:
 def owns_someone(token: Token, users: tuple[str, ...]) -> bool:
     """A user named as the one a person not at the table belongs to: "Furong's sister", "a friend
     of Furong's". A pet or a body part ("Furong's bunny", "Furong's mouth") is the user's own
-    need, so the word's first sense must be a person's (WordNet lists senses by frequency)."""
+    need: a word with an animal's or a body part's sense besides a person's is not a person."""
     owned = token.head if token.dep_ == "poss" else token.head.head if (
         token.dep_ == "pobj" and token.head.lower_ == "of") else None
     if owned is None or not _third_person(owned, frozenset(u.lower() for u in users)):
         return False
-    lexfiles = {s.lexfile for s in wordnet().synsets(owned.lemma_.lower())}
+    lexfiles = set(_lexfiles(owned.lemma_.lower()))
     return owned.pos_ == "PROPN" or PERSON_LEXFILE in lexfiles and not lexfiles & ANIMAL_OR_BODY_LEXFILES
-
-
-@lru_cache(maxsize=4096)
-def _body_part(lemma: str) -> bool:
-    senses = wordnet().synsets(lemma)
-    return bool(senses) and senses[0].lexfile in BODY_LEXFILES
 
 
 def body_owner(doc: Doc, users: tuple[str, ...], speaker: str) -> str | None:
@@ -259,7 +258,7 @@ def body_owner(doc: Doc, users: tuple[str, ...], speaker: str) -> str | None:
     freezing"): the one possessor of a body part, by WordNet's usual sense of the noun."""
     owners = set()
     for token in doc:
-        if token.pos_ == "NOUN" and _body_part(token.lemma_.lower()):
+        if token.pos_ == "NOUN" and _lexfiles(token.lemma_.lower())[:1] == (BODY_LEXFILE,):  # its usual sense
             owners |= {antecedent(c, users, speaker) if c.lower_ in OTHER_PERSON_WORDS
                        else resolve_person(c.text, users, speaker) for c in token.children if c.dep_ == "poss"}
     owners.discard(None)

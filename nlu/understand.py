@@ -231,12 +231,12 @@ def _parts(doc: Doc, whole: Understanding, users: tuple[str, ...], speaker: str)
     if len(spans) < 2:
         return ()
     tags, item_probability, negated = _tagged(doc, frozenset(u.lower() for u in users), model)
-    return tuple(_described(_part(span, tags, item_probability, negated, users, speaker), users, speaker, None)
-                 for span in spans)
+    return tuple(_described(_part(span, tags, item_probability, negated, model.object_words, users, speaker),
+                            users, speaker, None) for span in spans)
 
 
 def _part(span: Span, tags: list[str], item_probability: list[float], negated: set[int],
-          users: tuple[str, ...], speaker: str) -> Understanding:
+          object_words: frozenset[str], users: tuple[str, ...], speaker: str) -> Understanding:
     """One span read alone, with the whole sentence's item words in it when alone it has none,
     else its object words ("fork" of "fork,spoon and bowl", which the tagger missed in both)."""
     alone = _alone(span)
@@ -244,7 +244,6 @@ def _part(span: Span, tags: list[str], item_probability: list[float], negated: s
     if part.item or part.kind not in {Kind.UNKNOWN, Kind.REQUEST}:
         return part
     tags, probability = tags[span.start:span.end], item_probability[span.start:span.end]
-    object_words = nlu_model.load().object_words
     item = _item_words(alone, tags, probability) or _item_words(alone, [
         ITEM if t.lemma_.lower() in object_words and t.i + span.start not in negated else tag
         for t, tag in zip(alone, tags)], probability)

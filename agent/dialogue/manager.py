@@ -139,13 +139,13 @@ class DialogueManager:
         """What the utterance says, its misspelt object words read as the words they are closest
         to; when the tagger finds nothing wanted, the text with them corrected is read instead
         ("banan for me pls": an unknown word is no item to the tagger)."""
-        session = self.session
-        u = spelling.corrected(understand(text, session.users, session.speaker, self.grounding.words, self.acts),
-                               self.vocabulary)
+        def read(said: str) -> Understanding:
+            return spelling.corrected(understand(said, self.session.users, self.session.speaker,
+                                                 self.grounding.words, self.acts), self.vocabulary)
+        u = read(text)
         if u.item or (fixed := spelling.corrected_text(u.text, self.vocabulary)) == u.text:
             return u
-        again = spelling.corrected(understand(fixed, session.users, session.speaker, self.grounding.words, self.acts),
-                                   self.vocabulary)
+        again = read(fixed)
         return again if again.item and again.act is Act.REQUEST else u
 
     def reset(self) -> None:

@@ -37,7 +37,6 @@ class Vocabulary:
     known: frozenset[str]          # the catalog's and the request corpus's words
 
 
-
 @lru_cache(maxsize=1)
 def _catalog_words() -> tuple[frozenset[str], frozenset[str], frozenset[str]]:
     """The words of the catalog's names and aliases, of its hypernyms, and of its knowledge."""
