@@ -16,7 +16,7 @@ from grounding.targets import OTHER_PERSON_WORDS, resolve_person
 from nlu import model as nlu_model
 from nlu.acts import ActModel, act_of
 from nlu.features import sentence_features
-from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PLACEHOLDERS
+from nlu.lexicon import DEMONSTRATIVES, LIGHT_VERBS, NEGATORS, PERSON_PRONOUNS, PLACEHOLDERS
 from nlu.parse import MAX_CHARS, parse
 from nlu.references import antecedent, body_owner, noun_form, owns_someone, recipient, references
 from nlu.rules import ITEM, TARGET, label, lacked, negated_tokens
@@ -275,9 +275,9 @@ def _described(u: Understanding, users: tuple[str, ...], speaker: str, words: Wo
     nearest to me", "no, the one on the right"), which then are its item words; and a person
     named only as a landmark ("the one closest to Furong") is not the recipient."""
     said = u.reference
-    u = replace(u, target=recipient(u.target, said, users, speaker))
-    if u.item or words is None or not words.heard(said) or (
-            u.kind is Kind.COMMAND and u.command not in {Command.GIVE, Command.GRASP}):
+    u = replace(u, target=recipient(u.target, said, users, speaker),
+                by_looks=words is not None and bool(said.words or said.relations) and words.heard(said))
+    if u.item or not u.by_looks or (u.kind is Kind.COMMAND and u.command not in {Command.GIVE, Command.GRASP}):
         return u
     described = said.words + tuple(w for r in said.relations for w in (*r.words, *r.landmark))
     kind = Kind.NO_INFO if u.kind in {Kind.NO, Kind.NO_INFO} else Kind.REQUEST
@@ -346,9 +346,18 @@ def _claimed(doc: Doc) -> bool:
 
 def _nouns(doc: Doc, negated: set[int], users: frozenset[str]) -> list[Token]:
     """The nouns that may name a thing, an adjective used as one included ("lost the remote"):
-    not a compound's modifier, a placeholder or a person."""
+    not a compound's modifier, a placeholder or a person, named or said to be one ("she's the
+    skater", "I'm a student")."""
     return [t for t in doc if (t.pos_ == "NOUN" or _nominal(t)) and t.is_alpha and t.i not in negated and t.dep_ != "compound"
-            and t.lower_ not in PLACEHOLDERS and t.lower_ not in users]
+            and t.lower_ not in PLACEHOLDERS and t.lower_ not in users and not _said_of_someone(t, users)]
+
+
+def _said_of_someone(noun: Token, users: frozenset[str]) -> bool:
+    """Whether the noun says what a person is: the attribute of "be" with a person as subject."""
+    if noun.dep_ != "attr":
+        return False
+    subject = next((c for c in noun.head.children if c.dep_ == "nsubj"), None)
+    return subject is not None and (subject.lower_ in users or subject.lower_ in PERSON_PRONOUNS | {"you"})
 
 
 def _asked(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:

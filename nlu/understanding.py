@@ -83,6 +83,7 @@ class Understanding:
     confidence: float = 1.0
     reason: str = ""               # for Kind.UNKNOWN: why, in plain words
     reference: Reference = field(default_factory=Reference)  # what it says of attributes, places
+    by_looks: bool = False         # the reference describes by attributes or places, as learned ("the red one")
     deictic: bool = False          # it refers by pointing ("this", "that one", "there")
     negative: bool = False         # it has a negator ("no", "not that one")
     act: Act = Act.REQUEST

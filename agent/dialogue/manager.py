@@ -29,7 +29,7 @@ from nlu import Kind, RequestType, Understanding, understand
 from nlu import model as nlu_model
 from nlu.acts import ActModel
 from nlu.lexicon import PLACEHOLDERS
-from nlu.understanding import Act
+from nlu.understanding import Act, Command
 from sim.program import Op
 
 TARGET_ONLY_KINDS = {Kind.REQUEST, Kind.NO_INFO, Kind.COMMAND}
@@ -420,8 +420,9 @@ class DialogueManager:
             decided = replace(decided, decision=replace(decided.decision, dropped=abandoned.offered))
         missing = self._missing(u)
         if missing is None:
-            if decided.decision.direct and named(u.mentioned, decided.decision.items) - named(
-                    u.asked, decided.decision.items):  # told of, not asked for ("I've lost the remote"): asked first
+            if decided.decision.direct and u.command is not Command.GIVE and named(u.mentioned, decided.decision.items) - named(
+                    u.asked, decided.decision.items):  # told of, not asked for ("I've lost the remote"): asked first;
+                # a verb the command reading takes for giving asks ("pop the vase over to me")
                 return replace(decided, decision=replace(decided.decision, action=Action.PROPOSE, direct=False),
                                closed_rr=None)
             return decided
@@ -690,7 +691,7 @@ def opening_request(u: Understanding, speaker: str, scene: tuple[str, ...],
     # it by its looks ("the red one"); the classifier's "clear" on words that do neither ("a gale,
     # perfect for flying something") is no more than a guess at the object.
     names_one = len(named(u.item.words, scene) - rejected) == 1
-    by_looks = bool(u.reference.words) and u.reference.head_kind in {"placeholder", "name"}
+    by_looks = u.by_looks and u.reference.head_kind in {"placeholder", "name"}
     clear = u.request_type in {RequestType.CLEAR, None} and (names_one or by_looks and u.request_type is not None)
     kind = RequestType.CLEAR if clear else None if u.request_type is RequestType.CLEAR else u.request_type
     return RequestState(queries=() if pointing_only else (query_of(u),), target=u.target or speaker,
