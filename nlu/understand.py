@@ -44,8 +44,9 @@ def _unknown(text: str, reason: str) -> Understanding:
 
 
 def _item_words(doc: Doc, tags: list[str], item_probability: list[float]) -> ItemWords:
+    objects = nlu_model.load().object_words  # "donut" alone parses as an interjection, "yes" is one
     indices = [i for i, tag in enumerate(tags) if tag == ITEM and doc[i].is_alpha
-               and doc[i].pos_ != "INTJ" and doc[i].lower_ not in PLACEHOLDERS]
+               and (doc[i].pos_ != "INTJ" or doc[i].lemma_.lower() in objects) and doc[i].lower_ not in PLACEHOLDERS]
     if not indices:
         return ItemWords()
     kept = sorted(sorted(indices, key=lambda i: -item_probability[i])[:MAX_ITEM_WORDS])
@@ -241,8 +242,8 @@ def _part(span: Span, tags: list[str], item_probability: list[float], negated: s
     else its object words ("fork" of "fork,spoon and bowl", which the tagger missed in both)."""
     alone = _alone(span)
     part = _read(alone, span.text, users, speaker)
-    if part.item or part.kind not in {Kind.UNKNOWN, Kind.REQUEST}:
-        return part
+    if part.item or part.kind in {Kind.COMMAND, Kind.NEVER_MIND}:
+        return part  # not "yes": a lone "donut" parses as an interjection
     tags, probability = tags[span.start:span.end], item_probability[span.start:span.end]
     item = _item_words(alone, tags, probability) or _item_words(alone, [
         ITEM if t.lemma_.lower() in object_words and t.i + span.start not in negated else tag
@@ -401,4 +402,5 @@ def _verb_above(token: Token) -> Token | None:
 
 
 def _asking(verb: Token | None) -> bool:
-    return verb is None or verb.lemma_.lower() in LIGHT_VERBS
+    """A verb of wanting, having or passing, or any verb that passes to someone ("chuck me a towel")."""
+    return verb is None or verb.lemma_.lower() in LIGHT_VERBS or any(c.dep_ == "dative" for c in verb.children)

@@ -340,11 +340,13 @@ class DialogueManager:
         passing ("so many books to carry and my bag is full"). When the parts are for `several`
         people, each is a request of its own ("a drink for me"): its best object goes in the plan,
         which is confirmed before anything is handed over."""
-        passing = RequestType.FEELING in {part.request_type, whole}
+        # a bare object named in a list is asked for whatever the rest feels ("donut and cake please, I'm celebrating")
+        passing = part.request_type is RequestType.FEELING or whole is RequestType.FEELING and (
+            part.clause or part.item.verb is not None)
         names = frozenset() if passing else named(part.item.words, self.table)
         if names or not part.item:
             return next(iter(names)) if len(names) == 1 and not names <= planned else None
-        if part.kind is not Kind.REQUEST or not several and (not part.clause or part.target is None):
+        if part.kind not in {Kind.REQUEST, Kind.NO_INFO} or not several and (not part.clause or part.target is None):
             return None  # a sentence that says who wants it, not a fragment ("and a bag")
         request = RequestState(queries=(query_of(part),), target=to)
         ranking = self._ranking(request)
@@ -362,7 +364,8 @@ class DialogueManager:
                            request, closed_rr=1.0 / request.offers)
         if u.kind in {Kind.NO, Kind.OTHER_ONE}:
             return Decided(Decision(Action.CANCEL), request, closed_rr=0.0)
-        items = named(u.item.words, self.table)
+        # the tagger takes a subject for no item ("no wait, the book goes to Furong"): the reference's head is one
+        items = named(u.item.words, self.table) or named((u.reference.head,) if u.reference.head else (), self.table)
         if u.kind not in {Kind.NO_INFO, Kind.REQUEST}:
             return None
         planned = {d.item: d.to for d in request.plan}

@@ -72,7 +72,7 @@
       expect: {act: ask_history, says: banana}
 
 - name: p1-what-is-in-the-hand
-  known_failure: ask_table gets 0.69 and the tagger takes "hand" for an item's word, so the 0.8 floor sends it on as a request
+  known_failure: ask_table gets 0.79 (0.69 before the act corpus of 2026-12-20) and the tagger takes "hand" for an item's word, so the 0.8 floor sends it on as a request
   scene: [clock, cup, book]
   turns:
     - user: pick up the clock

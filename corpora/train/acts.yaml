@@ -117,6 +117,11 @@ greeting:
   - hello my metal friend
   - good evening all
   - hi, how's your shift going?
+  - good evening, I hope all is well with you
+  - morning. I hope you slept well, if robots sleep
+  - good day to you, I trust things are fine
+  - evening! hope the day treated you kindly
+  - hello there, I hope you're keeping busy
 
 thanks:
   - thanks a lot for that
@@ -327,6 +332,11 @@ goodbye:
   - I'm off home now
   - ok, I'm out, later
   - well, I'm going now. bye
+  - right, I'm heading off now
+  - that's it from me for today, see ya
+  - okay I'm done here, take care
+  - I'm calling it a night, bye for now
+  - off I go then, see you tomorrow
 
 capabilities:
   - what's the best way to get things from you?
@@ -498,6 +508,14 @@ ask_table:
   - which items lie on the table at present?
   - okay, what's on there?
   - list what's left please
+  - what's up for grabs?
+  - what's left for the taking?
+  - what have you got over there at the moment
+  - run me through what's on the table
+  - anything still lying about on the table?
+  - what's in that gripper of yours?
+  - have you got something in your hand?
+  - is anything in your claw right now?
 
 ask_where:
   - where is the vase?
@@ -582,6 +600,11 @@ ask_where:
   - would you tell me where the scissors are?
   - can you show me where the book is, please?
   - could you let me know where the remote is?
+  - whereabouts is the stapler?
+  - whereabouts did you leave my mug
+  - where've you put the glue?
+  - where on the table did the scissors end up?
+  - where exactly is the charger sitting?
 
 ask_people:
   - who is around the table?
@@ -648,6 +671,10 @@ ask_people:
   - who's here besides me?
   - can you name everybody at the table?
   - who are the others here?
+  - is anyone else with us?
+  - are we alone or is someone else here
+  - any other people hanging about at the moment?
+  - anybody else at the table besides me?
 
 ask_history:
   - what did I receive from you?
@@ -753,6 +780,12 @@ ask_history:
   - what have you passed me today?
   - could you repeat what you just did?
   - and Furong, did she get something?
+  - list everything I've been given
+  - give me a list of what I received
+  - what have I had from you today?
+  - run me through what you gave me
+  - what did I end up with so far?
+  - itemise the things you passed to Furong
 
 undo:
   - oh no, that was wrong, put it back
@@ -959,6 +992,12 @@ decline:
   - not feeling like it anymore, leave it
   - no, none of them, thanks
   - nah, I've gone off the idea
+  - scrap that
+  - bin the whole idea
+  - cancel all of it
+  - nah, scrap the lot
+  - ditch that, I don't need it
+  - drop the whole thing please
 
 out_of_scope:
   - could you mop the bathroom floor tomorrow?
@@ -1285,3 +1324,8 @@ request:
   - no, my stomach is rumbling
   - nah, I'm peckish rather than thirsty
   - no, I'm getting hungry, something to eat instead
+  - need a pen for my notes
+  - need something for my headache
+  - want a snack for the road
+  - need plates for my guests
+  - could use a blanket for my legs
