@@ -40,6 +40,9 @@ def test_set_size_decides_the_move():
     assert Policy(choice_gap=1.0).move(ranking, may_ask=False).items == ("a", "b", "c")[:MAX_CHOICE]
     assert Policy(choice_gap=1.0).move(ranking, may_ask=False, may_choose=False).action is Action.PROPOSE
     assert Policy(choice_gap=0.1, nothing_fits_below=5.0).move(ranking).action is Action.NOTHING_FITS
+    # an object that would not fit on its own is no choice: only "a" and "b" score at the floor
+    narrowed = Policy(choice_gap=1.0, nothing_fits_below=2.7).move(ranking)
+    assert narrowed.action is Action.ASK_CHOICE and narrowed.items == ("a", "b")
 
 
 def test_nonconformity_is_how_far_the_closest_wanted_object_trails():
@@ -47,6 +50,7 @@ def test_nonconformity_is_how_far_the_closest_wanted_object_trails():
     assert nonconformity(ranking, ("a",)) == 0.0
     assert nonconformity(ranking, ("c", "b")) == 0.5
     assert nonconformity(ranking, ("z",)) == math.inf
+    assert nonconformity(ranking, ("c", "b"), floor=1.6) == math.inf  # neither would fit on its own
 
 
 def test_calibrated_levels_widen_the_set():

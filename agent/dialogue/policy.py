@@ -3,8 +3,11 @@
 The candidate set is a split conformal prediction set (Ren et al. 2023, "Robots that ask for
 help"): an object's nonconformity is how far it trails the best object, in standardised score
 units; on the dev requests, the nonconformity of the closest acceptable object is recorded, and
-its finite-sample quantile at the chosen level is the set's width. A set of one object is
-proposed, a small one offered as a choice, a larger one narrowed by an open question. A clear
+its finite-sample quantile at the chosen level is the set's width. An object that would not fit
+on its own (under the nothing-fits floor) is left out of the set, though the width is calibrated
+without that rule: the level is then chosen on the dev dialogues with the sets as offered, and
+the report shows their empirical coverage. A set of one object is proposed, a small one offered
+as a choice, a larger one narrowed by an open question. A clear
 request's lone candidate that leads the runner-up by a margin calibrated on the dev requests and
 dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still say
 "no, not that"). A vague or feeling request never named what it wants, so it is always confirmed.
@@ -33,11 +36,20 @@ def conformal_width(nonconformity: tuple[float, ...], level: float) -> float:
     return sorted(nonconformity)[k - 1] if 1 <= k <= n else math.inf
 
 
-def nonconformity(ranking: Ranking, wanted: tuple[str, ...]) -> float:
+def nonconformity(ranking: Ranking, wanted: tuple[str, ...], floor: float = -math.inf) -> float:
     """How far the closest wanted object trails the best one (standardised score units; a set
-    at least that wide holds it). Infinite when no wanted object is ranked at all."""
-    trailing = [ranking.salience - score for item, score in zip(ranking.items, ranking.scores) if item in wanted]
+    at least that wide holds it). Infinite when no wanted object is ranked at all, or when each
+    one trails the best and scores under the nothing-fits `floor`: no set offers what would not
+    fit on its own."""
+    trailing = [ranking.salience - score for i, (item, score) in enumerate(zip(ranking.items, ranking.scores))
+                if item in wanted and fits(i, score, floor)]
     return round(min(trailing), 6) if trailing else math.inf
+
+
+def fits(rank: int, score: float, floor: float) -> bool:
+    """Whether the object at `rank` (0: the best) may be put forward: the best always is (the
+    policy says so when nothing fits), any other only when it scores at the nothing-fits floor."""
+    return rank == 0 or score >= floor
 
 
 def lead_of(ranking: Ranking, item: str) -> float:
@@ -95,8 +107,10 @@ class Policy:
         return trailing <= self.choice_gap
 
     def candidates(self, ranking: Ranking) -> tuple[str, ...]:
-        """The conformal prediction set, best first."""
-        return tuple(item for item, score in zip(ranking.items, ranking.scores) if self.within(ranking.salience - score))
+        """The conformal prediction set, best first: a choice of the cat, the dog or the cup is
+        no choice, so an object that would not fit on its own is never in it (see nonconformity)."""
+        return tuple(item for i, (item, score) in enumerate(zip(ranking.items, ranking.scores))
+                     if self.within(ranking.salience - score) and fits(i, score, self.nothing_fits_below))
 
     def confident(self, ranking: Ranking, item: str, kind: RequestType | None) -> bool:
         """Whether `item` is clear enough to hand over without asking: the request is a clear one,

@@ -333,8 +333,9 @@ def asking_sections(learning: "Learning", results: list, openings: dict[str, lis
     """The conformal candidate sets: the level's trade-off on the dev dialogues, and coverage
     and help rate against the level."""
     policy, levels = learning.learned.policy, list(learning.trade_off)
-    named = {"dev requests (calibration)": [r.opening() for r in results if r.type != "unseen"],
-             "unseen requests": [r.opening() for r in results if r.type == "unseen"], **openings}
+    floor = policy.nothing_fits_below
+    named = {"dev requests (calibration)": [r.opening(floor) for r in results if r.type != "unseen"],
+             "unseen requests": [r.opening(floor) for r in results if r.type == "unseen"], **openings}
     rows = coverage_rows(policy, named)
     names = [k for k in named if named[k]]
     return [

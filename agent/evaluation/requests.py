@@ -3,6 +3,7 @@ side with the whole-sentence MiniLM baseline."""
 from __future__ import annotations
 
 import json
+import math
 import zlib
 from dataclasses import dataclass
 from functools import lru_cache
@@ -64,9 +65,10 @@ class CaseResult:
     place_ok: bool
     ranked: Ranking | None = None    # the grounding's ranking, with its scores
 
-    def opening(self) -> Opening:
-        """The ranking's conformal score and lead (any acceptable object is what is wanted)."""
-        return Opening(nonconformity(self.ranked, self.analysis.case.expected), self.ranked.gap)
+    def opening(self, floor: float = -math.inf) -> Opening:
+        """The ranking's conformal score (under the nothing-fits `floor`, as the sets offered
+        have it) and its lead (any acceptable object is what is wanted)."""
+        return Opening(nonconformity(self.ranked, self.analysis.case.expected, floor), self.ranked.gap)
 
     def first_move(self, policy: Policy) -> Move:
         """What the dialogue manager would do first with this request under `policy`."""

@@ -241,7 +241,8 @@ def openings(episodes: list[Episode], learned: Learned) -> list[Opening]:
     found = []
     for episode in episodes:
         ranking = learned.manager(episode.scene, episode.users, episode.speaker).turn(episode.opening).ranking
-        found.append(Opening(nonconformity(ranking, (episode.goal,)), ranking.gap) if ranking and ranking.items
+        found.append(Opening(nonconformity(ranking, (episode.goal,), learned.policy.nothing_fits_below), ranking.gap)
+                     if ranking and ranking.items
                      else Opening(math.inf, 0.0))
     return found
 

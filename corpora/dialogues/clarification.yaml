@@ -31,10 +31,10 @@
       expect: {asks: false, says: orange}
 
 - name: choice-answer-names-unoffered-item-in-big-scene
-  choice_gap: 1.5     # two offers: apple and carrot (hot dog trails by 1.68)
+  choice_gap: 0.35    # three offers: sandwich, pizza and hot dog (the apple trails by 0.74)
   scene: [banana, apple, sandwich, orange, broccoli, carrot, hot dog, pizza, donut, cake]
   turns:
-    - user: My tummy keeps rumbling
+    - user: I'm starving
       expect: {asks: true}
     - user: I'd rather have the broccoli
       expect: {asks: false, says: broccoli}
