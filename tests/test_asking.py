@@ -6,7 +6,7 @@ from dataclasses import replace
 import pytest
 
 from agent.dialogue.decision import Action, Facet
-from agent.dialogue.policy import MAX_CHOICE, Policy, Proposal, conformal_width, nonconformity
+from agent.dialogue.policy import MAX_CHOICE, Policy, Proposal, conformal_width, nonconformity, opening_of
 from agent.dialogue.questions import information_gain, open_question
 from agent.evaluation.simulated_user import Episode, open_answer, run_episode
 from agent.learning.artefacts import dialogue_calibration, trained
@@ -51,6 +51,15 @@ def test_nonconformity_is_how_far_the_closest_wanted_object_trails():
     assert nonconformity(ranking, ("c", "b")) == 0.5
     assert nonconformity(ranking, ("z",)) == math.inf
     assert nonconformity(ranking, ("c", "b"), floor=1.6) == math.inf  # neither would fit on its own
+
+
+
+def test_an_opening_counts_the_sets_as_offered():
+    ranking = _ranking(["a", "b", "c"], [2.0, 1.5, 0.5])
+    assert opening_of(ranking, ("b",)).lead == 0.5
+    # under the floor the runner-up is never offered: nothing is asked, and "b" is never in a set
+    floored = opening_of(ranking, ("b",), floor=1.6)
+    assert floored.lead == math.inf and floored.nonconformity == math.inf
 
 
 def test_calibrated_levels_widen_the_set():

@@ -4,10 +4,10 @@ The candidate set is a split conformal prediction set (Ren et al. 2023, "Robots 
 help"): an object's nonconformity is how far it trails the best object, in standardised score
 units; on the dev requests, the nonconformity of the closest acceptable object is recorded, and
 its finite-sample quantile at the chosen level is the set's width. An object that would not fit
-on its own (under the nothing-fits floor) is left out of the set, though the width is calibrated
-without that rule: the level is then chosen on the dev dialogues with the sets as offered, and
-the report shows their empirical coverage. A set of one object is proposed, a small one offered
-as a choice, a larger one narrowed by an open question. A clear
+on its own (under the nothing-fits floor) is never in a set: a wanted one that trails the best
+and scores under the floor has an infinite score, so levels above the share of the others have
+no finite width. A set of one object is proposed, a small one offered as a choice, a larger one
+narrowed by an open question. A clear
 request's lone candidate that leads the runner-up by a margin calibrated on the dev requests and
 dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still say
 "no, not that"). A vague or feeling request never named what it wants, so it is always confirmed.
@@ -44,6 +44,13 @@ def nonconformity(ranking: Ranking, wanted: tuple[str, ...], floor: float = -mat
     trailing = [ranking.salience - score for i, (item, score) in enumerate(zip(ranking.items, ranking.scores))
                 if item in wanted and fits(i, score, floor)]
     return round(min(trailing), 6) if trailing else math.inf
+
+
+def opening_of(ranking: Ranking, wanted: tuple[str, ...], floor: float = -math.inf) -> "Opening":
+    """A request's first ranking with the sets as offered under the nothing-fits `floor`: a
+    runner-up that would not fit is never offered, so it asks nothing."""
+    runner_up_fits = len(ranking.scores) < 2 or fits(1, ranking.scores[1], floor)
+    return Opening(nonconformity(ranking, wanted, floor), ranking.gap if runner_up_fits else math.inf)
 
 
 def fits(rank: int, score: float, floor: float) -> bool:
@@ -104,7 +111,7 @@ class Policy:
 
     def within(self, trailing: float) -> bool:
         """Whether an object that trails the best by this much is in the candidate set."""
-        return trailing <= self.choice_gap
+        return trailing <= self.choice_gap and trailing < math.inf  # infinite: no set holds it
 
     def candidates(self, ranking: Ranking) -> tuple[str, ...]:
         """The conformal prediction set, best first: a choice of the cat, the dog or the cup is

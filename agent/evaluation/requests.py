@@ -14,7 +14,7 @@ from rich.progress import Progress
 
 from agent.dialogue.decision import Action
 from agent.dialogue.manager import next_move, opening_request, query_of
-from agent.dialogue.policy import Move, Opening, Policy, nonconformity
+from agent.dialogue.policy import Move, Opening, Policy, opening_of
 from agent.dialogue.state import RequestState
 from agent.dialogue.world_view import layout_view, seen_layout
 from agent.evaluation.cases import EvalCase
@@ -65,10 +65,10 @@ class CaseResult:
     place_ok: bool
     ranked: Ranking | None = None    # the grounding's ranking, with its scores
 
-    def opening(self, floor: float = -math.inf) -> Opening:
-        """The ranking's conformal score (under the nothing-fits `floor`, as the sets offered
-        have it) and its lead (any acceptable object is what is wanted)."""
-        return Opening(nonconformity(self.ranked, self.analysis.case.expected, floor), self.ranked.gap)
+    def opening(self, floor: float) -> Opening:
+        """The ranking's conformal score under the nothing-fits `floor` and its lead (any
+        acceptable object is what is wanted)."""
+        return opening_of(self.ranked, self.analysis.case.expected, floor)
 
     def first_move(self, policy: Policy) -> Move:
         """What the dialogue manager would do first with this request under `policy`."""

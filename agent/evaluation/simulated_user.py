@@ -51,7 +51,7 @@ from agent.evaluation.cases import (
     check_scene,
     json_lines,
 )
-from agent.dialogue.policy import Opening, Proposal, lead_of, nonconformity
+from agent.dialogue.policy import Opening, Proposal, lead_of, opening_of
 from agent.dialogue.questions import facet_values
 from agent.evaluation.sweep import each, sweep
 from grounding.catalog import Item, load_catalog
@@ -241,8 +241,7 @@ def openings(episodes: list[Episode], learned: Learned) -> list[Opening]:
     found = []
     for episode in episodes:
         ranking = learned.manager(episode.scene, episode.users, episode.speaker).turn(episode.opening).ranking
-        found.append(Opening(nonconformity(ranking, (episode.goal,), learned.policy.nothing_fits_below), ranking.gap)
-                     if ranking and ranking.items
+        found.append(opening_of(ranking, (episode.goal,), learned.policy.nothing_fits_below) if ranking and ranking.items
                      else Opening(math.inf, 0.0))
     return found
 

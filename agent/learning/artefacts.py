@@ -238,7 +238,7 @@ def dialogue_calibration(jobs: int = 1, backend: str = "loky") -> Calibration:
     with Progress(transient=True) as progress:
         analyses = evaluate.analyse(eval_cases(FIT_CORPUS), learned.grounding.words, progress)
         results = [evaluate.score(a, learned.grounding) for a in analyses]
-        learned = fitting.with_nonconformity(learned, tuple(r.opening().nonconformity for r in results))
+        learned = fitting.with_nonconformity(learned, tuple(r.opening(learned.policy.nothing_fits_below).nonconformity for r in results))
         chosen = fitting.calibrate_confidence(read_episodes(FIT_EPISODES), learned, progress, jobs, backend)
     policy = learned.policy.at_confidence(chosen.level)
     requests = fitting.request_proposals(results, policy)

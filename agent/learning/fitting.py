@@ -95,7 +95,9 @@ def calibrate_confidence(episodes, learned: Learned, progress=None, jobs: int = 
                          backend: str = "loky") -> LevelChoice:
     """The default level: the one whose simulated dev dialogues reach the most goals in the
     fewest turns of the person (a question costs what it costs: the turn its answer takes),
-    fewer questions breaking ties. Every (level, episode) is one case of the sweep."""
+    fewer questions breaking ties; a level whose set would be every object that fits (too many
+    wanted objects would not fit on their own to reach it) is no choice. Every (level, episode)
+    is one case of the sweep."""
     cases = [(level, episode) for level in CONFIDENCE_LEVELS for episode in episodes]
     work = partial(each, partial(_episode_at, learned), description="calibrating the confidence level")
     outcomes = list(sweep(work, cases, jobs, backend, progress, warm=_models_on_disk))
@@ -105,7 +107,7 @@ def calibrate_confidence(episodes, learned: Learned, progress=None, jobs: int = 
         summary = summarise(by_level[level])
         table.append(LevelTradeOff(level, learned.policy.at_confidence(level).choice_gap, summary.successes,
                                    summary.mean_proposals, summary.mean_questions, summary.mean_turns))
-    best = min(table, key=lambda t: (-t.successes, round(t.mean_turns, 3), t.question_rate))
+    best = min((t for t in table if t.width < math.inf), key=lambda t: (-t.successes, round(t.mean_turns, 3), t.question_rate))
     return LevelChoice(best.level, table, [r.first for r in by_level[best.level] if r.first is not None])
 
 

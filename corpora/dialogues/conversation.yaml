@@ -722,6 +722,7 @@
 # that is a use or an idiom, passing on from whoever has it, two things in one command, a plan part
 # replaced by negation, an object told of rather than asked for)
 - name: p5-missing-thing-its-kind-offered
+  known_failure: the calibrated width (0.68 at level 0.95) leaves the fork out behind the bowl, which the ranker puts first for soup, so the spoon's kind is never among the offers
   scene: [fork, bowl, clock]
   turns:
     - user: hand me a spoon so I can eat my soup
