@@ -510,7 +510,11 @@ class DialogueManager:
         if len(by_name) == 1:
             request = replace(request, rejected=request.rejected - by_name)
             return self._offer(request, tuple(by_name), self._ranking(request))
-        return self._propose(request)
+        decided = self._propose(request)
+        missing = self._missing(u)  # "the tennis racket" to an offer, with none here: say so
+        if missing is None or decided.decision.action not in {Action.PROPOSE, Action.ASK_CHOICE, Action.NOTHING_FITS}:
+            return decided
+        return replace(decided, decision=replace(decided.decision, missing=missing, direct=False))
 
     def _pointed_at(self, u: Understanding, request: RequestState | None, pointing: Evidence) -> Decided:
         """"Give me this", "no, that one" with a pointing gesture: the words only point, so the

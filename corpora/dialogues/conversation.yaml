@@ -728,6 +728,13 @@
     - user: hand me a spoon so I can eat my soup
       expect: {says: "no spoon", proposes: fork}
 
+- name: p5-answer-names-a-missing-thing
+  scene: [cup, book, clock]
+  turns:
+    - user: I want to get some exercise
+    - user: the tennis racket
+      expect: {says: "no tennis racket"}
+
 - name: p5-idiom-is-no-missing-thing
   scene: [cup, book, clock]
   turns:
