@@ -25,6 +25,7 @@ from nlu.understanding import Act, Command, ItemWords, Kind, RequestType, Unders
 MAX_ITEM_WORDS = 3
 PAST_TAGS = {"VBD", "VBN"}  # "where her phone went": what happened to a thing
 PART_FILLERS = frozenset({"and", "then", "also"})  # what opens a part after its comma or "and"
+SUBJECT_PERSONS = PERSON_PRONOUNS | {"you"}  # "she's the skater", "you're the expert": who someone is
 MIN_INTENT_CONFIDENCE = 0.55  # below this the utterance kind is a guess
 MIN_KNOWN_WORDS = 0.5  # without a stop word, the share of words seen in training (or names)
 CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f]")
@@ -358,7 +359,7 @@ def _said_of_someone(noun: Token, users: frozenset[str]) -> bool:
     if noun.dep_ != "attr":
         return False
     subject = next((c for c in noun.head.children if c.dep_ == "nsubj"), None)
-    return subject is not None and (subject.lower_ in users or subject.lower_ in PERSON_PRONOUNS | {"you"})
+    return subject is not None and (subject.lower_ in users or subject.lower_ in SUBJECT_PERSONS)
 
 
 def _asked(doc: Doc, negated: set[int], users: frozenset[str]) -> tuple[str, ...]:

@@ -53,7 +53,6 @@ def test_nonconformity_is_how_far_the_closest_wanted_object_trails():
     assert nonconformity(ranking, ("c", "b"), floor=1.6) == math.inf  # neither would fit on its own
 
 
-
 def test_an_opening_counts_the_sets_as_offered():
     ranking = _ranking(["a", "b", "c"], [2.0, 1.5, 0.5])
     assert opening_of(ranking, ("b",)).lead == 0.5

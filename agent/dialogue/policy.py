@@ -7,10 +7,10 @@ its finite-sample quantile at the chosen level is the set's width. An object tha
 on its own (under the nothing-fits floor) is never in a set: a wanted one that trails the best
 and scores under the floor has an infinite score, so levels above the share of the others have
 no finite width. A set of one object is proposed, a small one offered as a choice, a larger one
-narrowed by an open question. A clear
-request's lone candidate that leads the runner-up by a margin calibrated on the dev requests and
-dialogues is handed over without "Do you mean...?" (issue 14 point 7; the person can still say
-"no, not that"). A vague or feeling request never named what it wants, so it is always confirmed.
+narrowed by an open question. A clear request's lone candidate that leads the runner-up by a
+margin calibrated on the dev requests and dialogues is handed over without "Do you mean...?"
+(issue 14 point 7; the person can still say "no, not that"). A vague or feeling request never
+named what it wants, so it is always confirmed.
 """
 from __future__ import annotations
 
